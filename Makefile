@@ -1,0 +1,40 @@
+# rigkit set-up and the two entry points: `make demo` and `make test`.
+# Both create .venv in the repository and install everything they need,
+# including the Debian packages (SuiteSparse for CHOLMOD, Chromium for the
+# browser tests) and the npm tools (glTF validator, Playwright).
+
+PY      ?= python3
+VENV    := .venv
+STAMP   := $(VENV)/.rigkit-installed
+NPMSTAMP := node_modules/.rigkit-installed
+APT_PKGS := libsuitesparse-dev chromium nodejs npm
+SUDO    := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: demo test bench system clean
+
+system:
+	@missing=""; for p in $(APT_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then echo "apt-get install:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; fi
+
+$(STAMP): pyproject.toml | system
+	$(PY) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+	$(VENV)/bin/pip install -q -e '.[all,dev]'
+	touch $(STAMP)
+
+$(NPMSTAMP): package.json | system
+	npm install --no-audit --no-fund --loglevel=error
+	touch $(NPMSTAMP)
+
+demo: $(STAMP) $(NPMSTAMP)
+	$(VENV)/bin/rigkit demo -o out/demo
+
+test: $(STAMP) $(NPMSTAMP)
+	$(VENV)/bin/python -m pytest
+
+bench: $(STAMP)
+	$(VENV)/bin/python bench/skinning.py
+
+clean:
+	rm -rf $(VENV) node_modules out

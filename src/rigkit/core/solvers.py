@@ -1,0 +1,95 @@
+"""Factor once, solve many: the one place sparse systems are solved.
+
+``factorize(A)`` picks the best available backend for a symmetric positive
+definite matrix: CHOLMOD (scikit-sparse) when installed, SuperLU with a
+fill-reducing ordering otherwise. The returned object solves for any number of
+right-hand sides without refactorising.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from rigkit.core.errors import InputError
+
+try:  # pragma: no cover - depends on the machine
+    from sksparse.cholmod import CholmodNotPositiveDefiniteError, cholesky as _cholmod
+
+    HAVE_CHOLMOD = True
+except Exception:  # noqa: BLE001 - any import failure means "not available"
+    HAVE_CHOLMOD = False
+
+
+class SingularSystemError(InputError):
+    """The system matrix is singular or not positive definite."""
+
+
+class Factor:
+    """A factorised sparse matrix; call :meth:`solve` with (n,) or (n, k) right-hand sides."""
+
+    def __init__(self, A: sp.spmatrix, backend: str = "auto", what: str = "system"):
+        A = sp.csc_matrix(A)
+        if A.shape[0] != A.shape[1]:
+            raise ValueError(f"matrix must be square, got {A.shape}")
+        if not np.isfinite(A.data).all():
+            raise SingularSystemError(f"{what} matrix has non-finite entries")
+        self.shape = A.shape
+        self.what = what
+        if backend == "auto":
+            backend = "cholmod" if HAVE_CHOLMOD else "superlu"
+        self.backend = backend
+        if backend == "cholmod":
+            if not HAVE_CHOLMOD:
+                raise RuntimeError("scikit-sparse is not installed: pip install scikit-sparse")
+            try:
+                self._f = _cholmod(A)
+            except CholmodNotPositiveDefiniteError as exc:
+                raise SingularSystemError(f"{what} matrix is not positive definite ({exc})") from None
+        elif backend == "superlu":
+            try:
+                self._f = spla.splu(A, permc_spec="MMD_AT_PLUS_A")
+            except RuntimeError as exc:
+                raise SingularSystemError(f"{what} matrix is singular ({exc})") from None
+        else:
+            raise ValueError(f"unknown backend {backend!r}")
+
+    def solve(self, B: np.ndarray) -> np.ndarray:
+        B = np.asarray(B, dtype=np.float64)
+        if sp.issparse(B):
+            B = B.toarray()
+        X = self._f(B) if self.backend == "cholmod" else self._f.solve(B)
+        X = np.asarray(X)
+        if not np.isfinite(X).all():
+            raise SingularSystemError(f"{self.what} is singular: the solve produced non-finite values")
+        return X
+
+
+def factorize(A: sp.spmatrix, backend: str = "auto", what: str = "system") -> Factor:
+    """Factorise a sparse symmetric positive definite matrix once."""
+    return Factor(A, backend=backend, what=what)
+
+
+def solve_constrained(A: sp.spmatrix, B: np.ndarray, known: np.ndarray, values: np.ndarray, what="system"):
+    """Minimise ``x^T A x / 2 - x^T B`` with ``x[known] = values``, for all columns at once.
+
+    ``A`` symmetric positive semi-definite with the free block positive definite.
+    ``B`` (n, k) or None, ``values`` (len(known), k). Returns (n, k).
+    """
+    A = sp.csr_matrix(A)
+    n = A.shape[0]
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim == 1:
+        values = values[:, None]
+    free = np.setdiff1d(np.arange(n), known)
+    Aff = A[free][:, free]
+    Afk = A[free][:, known]
+    rhs = -(Afk @ values)
+    if B is not None:
+        B = np.asarray(B, dtype=np.float64)
+        rhs = rhs + (B if B.ndim == 2 else B[:, None])[free]
+    X = np.empty((n, values.shape[1]))
+    X[known] = values
+    X[free] = factorize(Aff, what=what).solve(rhs).reshape(len(free), -1)
+    return X

@@ -1,0 +1,261 @@
+"""Surface and tet mesh files: OBJ, OFF (own readers, polygons kept), PLY, STL
+(through trimesh) and MEDIT ``.mesh`` tetrahedra.
+
+Every reader returns a validated :class:`~rigkit.core.Mesh` or raises
+:class:`~rigkit.core.InputError` naming the file. Polygons are fan
+triangulated for computation and kept (``Mesh.polygons``) so writers can put
+them back.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from rigkit.core.errors import InputError, with_source
+from rigkit.core.mesh import Mesh
+from rigkit.io._text import check_exists, read_text
+from rigkit.io.atomic import atomic_write
+
+MESH_SUFFIXES = (".obj", ".off", ".ply", ".stl", ".mesh")
+
+
+def _triangulate(polys: list, source) -> tuple[np.ndarray, np.ndarray]:
+    """Fan-triangulate polygons; returns triangles and the polygon of each."""
+    sizes = np.fromiter((len(p) for p in polys), dtype=np.int64, count=len(polys))
+    if (sizes < 3).any():
+        k = int(np.argmax(sizes < 3))
+        raise InputError(f"face {k} has {sizes[k]} vertices, need at least 3", source)
+    if (sizes == 3).all():
+        return np.asarray(polys, dtype=np.int64).reshape(-1, 3), np.arange(len(polys))
+    flat = np.concatenate([np.asarray(p, dtype=np.int64) for p in polys])
+    start = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+    ntri = sizes - 2
+    owner = np.repeat(np.arange(len(polys)), ntri)
+    k = np.arange(ntri.sum()) - np.repeat(np.cumsum(ntri) - ntri, ntri)  # 0..ntri-1 in each polygon
+    s = start[owner]
+    F = np.stack([flat[s], flat[s + k + 1], flat[s + k + 2]], axis=1)
+    return F, owner
+
+
+def _make_mesh(V, polys, source) -> Mesh:
+    if len(polys) == 0:
+        raise InputError("mesh has no faces", source)
+    if len(V) == 0:
+        raise InputError("mesh has no vertices", source)
+    n = len(V)
+    for k, p in enumerate(polys):  # range check before triangulating (clear message)
+        pass
+    F, owner = _triangulate(polys, source)
+    all_tri = all(len(p) == 3 for p in polys)
+    polygons = None if all_tri else [np.asarray(p, dtype=np.int64) for p in polys]
+    bad = (F < 0) | (F >= n)
+    if bad.any():
+        row = int(np.argmax(bad.any(axis=1)))
+        raise InputError(
+            f"face {int(owner[row])} has vertex index {int(F[row][bad[row]][0]) + 1} out of range 1..{n}", source
+        )
+    return Mesh(V, F, polygons, None if polygons is None else owner, source=str(source))
+
+
+def _read_obj(path) -> Mesh:
+    text = read_text(path)
+    vlines, polys = [], []
+    for ln in text.splitlines():
+        if ln.startswith("v "):
+            vlines.append(ln[2:])
+        elif ln.startswith("f "):
+            toks = ln[2:].split()
+            try:
+                polys.append([int(t.split("/", 1)[0]) for t in toks])
+            except ValueError:
+                raise InputError(f"bad face line {ln.strip()!r}", path) from None
+    try:
+        V = np.array(" ".join(vlines).split(), dtype=np.float64)
+    except ValueError:
+        raise InputError("a vertex line has a coordinate that is not a number", path) from None
+    if V.size % 3 and vlines:
+        # vertices may carry colours (x y z r g b): parse per line
+        try:
+            V = np.array([[float(x) for x in v.split()[:3]] for v in vlines])
+        except ValueError:
+            raise InputError("a vertex line has a coordinate that is not a number", path) from None
+    V = V.reshape(-1, 3)
+    n = len(V)
+    fixed = []
+    for k, p in enumerate(polys):
+        q = [i - 1 if i > 0 else n + i for i in p]
+        if 0 in p:
+            raise InputError(f"face {k} uses index 0; OBJ indices start at 1", path)
+        fixed.append(q)
+    return _make_mesh(V, fixed, path)
+
+
+def _read_off(path) -> Mesh:
+    text = read_text(path)
+    lines = [ln.split("#", 1)[0].strip() for ln in text.splitlines()]
+    lines = [ln for ln in lines if ln]
+    if not lines or not lines[0].upper().endswith("OFF") and not lines[0].upper().startswith("OFF"):
+        raise InputError("not an OFF file (no 'OFF' header)", path)
+    head = lines[0][3:].split() if len(lines[0]) > 3 else []
+    rest = lines[1:]
+    if not head:
+        if not rest:
+            raise InputError("truncated OFF: no counts line", path)
+        head, rest = rest[0].split(), rest[1:]
+    try:
+        nv, nf = int(head[0]), int(head[1])
+    except (ValueError, IndexError):
+        raise InputError("bad OFF counts line", path) from None
+    if nv < 0 or nf < 0 or nv > 10**9 or nf > 10**9:
+        raise InputError(f"absurd OFF counts {nv} vertices, {nf} faces", path)
+    if len(rest) < nv + nf:
+        raise InputError(f"truncated OFF: {len(rest)} data lines, expected {nv + nf}", path)
+    try:
+        V = np.array([[float(x) for x in ln.split()[:3]] for ln in rest[:nv]])
+        polys = []
+        for ln in rest[nv : nv + nf]:
+            t = ln.split()
+            k = int(t[0])
+            if len(t) < k + 1:
+                raise InputError(f"truncated OFF face line {ln!r}", path)
+            polys.append([int(x) for x in t[1 : k + 1]])
+    except ValueError:
+        raise InputError("OFF contains a value that is not a number", path) from None
+    if V.ndim != 2 or (nv and V.shape[1] != 3):
+        raise InputError("OFF vertex lines need three coordinates", path)
+    return _make_mesh(V.reshape(-1, 3), polys, path)
+
+
+def _read_trimesh(path) -> Mesh:
+    import trimesh
+
+    p = check_exists(path)
+    try:
+        tm = trimesh.load(str(p), process=False, force="mesh")
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
+        raise InputError(f"cannot read mesh: {exc}", p) from None
+    V, F = np.asarray(tm.vertices), np.asarray(tm.faces)
+    if len(F) == 0:
+        raise InputError("mesh has no faces (empty or truncated file)", p)
+    try:
+        return Mesh(V, F, source=str(p))
+    except InputError as err:
+        raise with_source(err, p) from None
+
+
+def read_mesh(path) -> Mesh:
+    """Read a triangle/polygon surface mesh (OBJ, OFF, PLY, STL; MEDIT gives its boundary).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    Mesh
+        Validated; quads and n-gons are fan-triangulated and kept in
+        ``mesh.polygons``.
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix == ".obj":
+        return _read_obj(path)
+    if suffix == ".off":
+        return _read_off(path)
+    if suffix in (".ply", ".stl"):
+        return _read_trimesh(path)
+    if suffix == ".mesh":
+        V, T, F = read_medit(path)
+        if len(F) == 0:
+            raise InputError("MEDIT file has no boundary triangles", path)
+        used = np.unique(F)
+        remap = np.full(len(V), -1)
+        remap[used] = np.arange(len(used))
+        return Mesh(V[used], remap[F], source=str(path))
+    raise InputError(f"unknown mesh format {suffix!r}; expected one of {', '.join(MESH_SUFFIXES)}", path)
+
+
+def _fmt_rows(A, fmt: str) -> str:
+    return "\n".join(fmt % tuple(r) for r in A.tolist())
+
+
+def write_mesh(path, mesh: Mesh, V=None) -> None:
+    """Write ``mesh`` (optionally with new positions ``V``) atomically.
+
+    OBJ and OFF keep the original polygons; PLY and STL are written by trimesh.
+    """
+    V = mesh.V if V is None else np.asarray(V, dtype=np.float64)
+    suffix = Path(path).suffix.lower()
+    polys = mesh.polygon_faces()
+    if suffix == ".obj":
+        with atomic_write(path, "w") as fh:
+            fh.write("# written by rigkit\n")
+            fh.write(_fmt_rows(V, "v %.9g %.9g %.9g") + "\n")
+            if mesh.polygons is None:
+                fh.write(_fmt_rows(mesh.F + 1, "f %d %d %d") + "\n")
+            else:
+                fh.write("\n".join("f " + " ".join(str(i + 1) for i in p) for p in polys) + "\n")
+    elif suffix == ".off":
+        with atomic_write(path, "w") as fh:
+            fh.write(f"OFF\n{len(V)} {len(polys)} 0\n")
+            fh.write(_fmt_rows(V, "%.9g %.9g %.9g") + "\n")
+            fh.write("\n".join(f"{len(p)} " + " ".join(str(i) for i in p) for p in polys) + "\n")
+    elif suffix in (".ply", ".stl"):
+        import trimesh
+
+        data = trimesh.Trimesh(V, mesh.F, process=False).export(file_type=suffix[1:])
+        with atomic_write(path, "wb") as fh:
+            fh.write(data if isinstance(data, bytes) else data.encode())
+    else:
+        raise InputError(f"cannot write mesh format {suffix!r}; use .obj, .off, .ply or .stl", path)
+
+
+def read_medit(path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Read a MEDIT ``.mesh`` file: vertices (n,3), tets (k,4), triangles (m,3), 0-based."""
+    text = read_text(path)
+    toks = text.split()
+    out = {"vertices": None, "tetrahedra": np.zeros((0, 4), np.int64), "triangles": np.zeros((0, 3), np.int64)}
+    width = {"vertices": 4, "tetrahedra": 5, "triangles": 4}
+    i = 0
+    while i < len(toks):
+        key = toks[i].lower()
+        if key in width:
+            try:
+                count = int(toks[i + 1])
+            except (IndexError, ValueError):
+                raise InputError(f"truncated MEDIT file after {toks[i]!r}", path) from None
+            w = width[key]
+            block = toks[i + 2 : i + 2 + count * w]
+            if len(block) < count * w:
+                raise InputError(f"truncated MEDIT file: {toks[i]} block has too few values", path)
+            try:
+                arr = np.array(block, dtype=np.float64).reshape(count, w)
+            except ValueError:
+                raise InputError(f"MEDIT {toks[i]} block has a value that is not a number", path) from None
+            out[key] = arr[:, :3] if key == "vertices" else arr[:, : w - 1].astype(np.int64) - 1
+            i += 2 + count * w
+        else:
+            i += 1
+    V = out["vertices"]
+    if V is None or len(V) == 0:
+        raise InputError("MEDIT file has no Vertices block", path)
+    if not np.isfinite(V).all():
+        raise InputError("MEDIT vertices have NaN or infinite coordinates", path)
+    for key in ("tetrahedra", "triangles"):
+        A = out[key]
+        if len(A) and (A.min() < 0 or A.max() >= len(V)):
+            raise InputError(f"MEDIT {key} index out of range 1..{len(V)}", path)
+    return V, out["tetrahedra"], out["triangles"]
+
+
+def write_medit(path, V, T, F=None) -> None:
+    """Write vertices, tets and (optionally) triangles as MEDIT ASCII, atomically."""
+    V, T = np.asarray(V, float), np.asarray(T, np.int64)
+    with atomic_write(path, "w") as fh:
+        fh.write("MeshVersionFormatted 1\nDimension 3\n")
+        fh.write(f"Vertices\n{len(V)}\n" + _fmt_rows(V, "%.17g %.17g %.17g 0") + "\n")
+        if F is not None and len(F):
+            fh.write(f"Triangles\n{len(F)}\n" + _fmt_rows(np.asarray(F) + 1, "%d %d %d 0") + "\n")
+        fh.write(f"Tetrahedra\n{len(T)}\n" + _fmt_rows(T + 1, "%d %d %d %d 0") + "\n")
+        fh.write("End\n")
