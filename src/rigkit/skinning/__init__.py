@@ -1,0 +1,1 @@
+"""Skinning weights (bbw, heat) and posing (forward kinematics, LBS, DQS)."""

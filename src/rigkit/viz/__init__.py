@@ -1,0 +1,1 @@
+"""Headless PNG figures (matplotlib, Agg backend)."""
