@@ -16,3 +16,16 @@ EXAMPLES = ROOT / "examples"
 def data_dir() -> Path:
     assert DATA.is_dir(), f"shared data not found at {DATA}"
     return DATA
+
+
+@pytest.fixture(scope="session")
+def gltf_validate():
+    """The Khronos glTF validator as a function ``validate(path) -> report dict``.
+
+    See ``tests/gltf_tools.py`` for the report's keys (``numErrors``,
+    ``numWarnings``, ``messages``, ``errors``, ``warnings``, ...). Fails (never
+    skips) when Node.js or the npm package ``gltf-validator`` is missing.
+    """
+    from tests.gltf_tools import validate_glb
+
+    return validate_glb

@@ -22,6 +22,10 @@ except Exception:  # noqa: BLE001 - any import failure means "not available"
     HAVE_CHOLMOD = False
 
 
+#: smallest pivot allowed, relative to the largest, before a matrix counts as singular
+PIVOT_TOLERANCE = 1e-13
+
+
 class SingularSystemError(InputError):
     """The system matrix is singular or not positive definite."""
 
@@ -47,13 +51,21 @@ class Factor:
                 self._f = _cholmod(A)
             except CholmodNotPositiveDefiniteError as exc:
                 raise SingularSystemError(f"{what} matrix is not positive definite ({exc})") from None
+            pivots = self._f.D()
         elif backend == "superlu":
             try:
                 self._f = spla.splu(A, permc_spec="MMD_AT_PLUS_A")
             except RuntimeError as exc:
                 raise SingularSystemError(f"{what} matrix is singular ({exc})") from None
+            pivots = np.abs(self._f.U.diagonal())
         else:
             raise ValueError(f"unknown backend {backend!r}")
+        # A pivot that is tiny relative to the largest means the matrix is
+        # (numerically) singular: solving would amplify round-off into garbage.
+        if pivots.size and not (pivots.min() > PIVOT_TOLERANCE * pivots.max()):
+            raise SingularSystemError(
+                f"{what} matrix is singular (pivot ratio {pivots.min() / max(pivots.max(), 1e-300):.1e})"
+            )
 
     def solve(self, B: np.ndarray) -> np.ndarray:
         B = np.asarray(B, dtype=np.float64)

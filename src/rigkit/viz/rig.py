@@ -1,0 +1,40 @@
+"""Figures of rigs: mesh coloured by dominant bone or one bone's weight, skeleton over it."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from rigkit.viz.render import bone_colors, draw_skeleton, new_figure, render_mesh, save_figure
+
+
+def auto_view(V) -> tuple[float, float]:
+    """A front-ish view looking along the mesh's thinnest axis, slightly raised."""
+    ext = np.ptp(np.asarray(V), axis=0)
+    thin = int(np.argmin(ext))
+    return {0: (10.0, 80.0), 1: (80.0, 0.0), 2: (10.0, -10.0)}[thin]
+
+
+def weight_face_colors(F, W, bone=None) -> np.ndarray:
+    """Per-face colours: dominant bone's colour blended by weights, or a heatmap of one bone."""
+    Wf = np.asarray(W)[np.asarray(F)].mean(axis=1)  # (m, b)
+    if bone is None:
+        return Wf @ bone_colors(Wf.shape[1])
+    return plt.get_cmap("inferno")(np.clip(Wf[:, bone], 0, 1))[:, :3]
+
+
+def plot_rig(path, V, F, W, C, BE, *, bone=None, title=None, posed=None, view=None) -> None:
+    """Write a PNG of the rig; with ``posed=(V2, C2)`` a second panel shows the posed mesh."""
+    view = auto_view(V) if view is None else view
+    colors = weight_face_colors(F, W, bone)
+    fig, axes = new_figure(2 if posed is not None else 1, title=title)
+    axes = np.atleast_1d(axes)
+    render_mesh(axes[0], V, F, colors, view=view, alpha=0.85)
+    draw_skeleton(axes[0], C, BE, view=view)
+    axes[0].set_title("rest pose, " + ("dominant bone" if bone is None else f"weight of bone {bone}"), fontsize=9)
+    if posed is not None:
+        V2, C2 = posed
+        render_mesh(axes[1], V2, F, colors, view=view, alpha=0.85)
+        draw_skeleton(axes[1], C2, BE, view=view)
+        axes[1].set_title("posed", fontsize=9)
+    save_figure(fig, path)
