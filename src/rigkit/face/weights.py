@@ -1,0 +1,111 @@
+"""Blendshape weights of scans: a bounded QP with sparseness and closeness to guesses."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+
+
+def weight_qp_terms(deltas, offsets, sparseness=0.0, closeness=0.0, guesses=None):
+    """The dense QP ``min 1/2 w^T P w + q^T w`` for each scan (shared ``P``, one ``q`` per scan).
+
+    See :func:`fit_weights` for the parameters. Returns ``P`` (k, k), ``q`` (s, k), ``scale``.
+    """
+    B = np.asarray(deltas, dtype=np.float64)
+    k = len(B)
+    Bm = B.reshape(k, -1)  # (k, 3n)
+    Y = np.asarray(offsets, dtype=np.float64).reshape(len(offsets), -1)  # (s, 3n)
+    H = Bm @ Bm.T
+    scale = float(np.trace(H)) / max(k, 1) or 1.0
+    q = -(Y @ Bm.T) + sparseness * scale
+    P = H + 1e-12 * scale * np.eye(k)
+    if guesses is not None and closeness > 0:
+        G = np.asarray(guesses, dtype=np.float64)
+        mask = np.isfinite(G)
+        # the closeness term differs per scan (which weights have guesses), so P does too
+        Ps = np.broadcast_to(P, (len(Y), k, k)).copy()
+        idx = np.arange(k)
+        Ps[:, idx, idx] += closeness * scale * mask
+        q = q - closeness * scale * np.where(mask, G, 0.0)
+        return Ps, q, scale
+    return P, q, scale
+
+
+def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0, guesses=None,
+                lower: float = 0.0, upper: float = 1.0, solver: str = "clarabel") -> np.ndarray:
+    """Blendshape weights that best explain each scan, within ``[lower, upper]``.
+
+    For every scan ``j`` solves the QP
+
+    ``min_w ||sum_i w_i B_i - Y_j||^2 + 2 s c sum_i w_i + c_g c sum_{i guessed} (w_i - g_ji)^2``,
+    ``lower <= w <= upper``,
+
+    where ``c = trace(B^T B) / k`` (the mean squared size of a blendshape)
+    makes ``s`` (sparseness) and ``c_g`` (closeness) independent of the units
+    and of the mesh size. With ``w >= 0`` the L1 sparseness term is linear.
+
+    Parameters
+    ----------
+    deltas : (k, n, 3) float array
+        Blendshape offsets ``B_i``.
+    offsets : (s, n, 3) float array
+        Aligned scans minus the neutral, ``Y_j``.
+    sparseness : float
+        Weight of the L1 term (0: none).
+    closeness : float
+        Weight of the pull towards ``guesses``.
+    guesses : (s, k) float array, optional
+        Initial guesses; NaN where a scan has no guess for a blendshape.
+    lower, upper : float
+        Bounds on every weight.
+    solver : {"clarabel", "lsq_linear"}
+        ``clarabel`` (through qpsolvers) handles every term; scipy's
+        ``lsq_linear`` (bounded least squares) only works without sparseness.
+
+    Returns
+    -------
+    W : (s, k) float array
+    """
+    B = np.asarray(deltas, dtype=np.float64)
+    Y = np.asarray(offsets, dtype=np.float64)
+    if Y.ndim == 2:
+        Y = Y[None]
+    if Y.shape[1:] != B.shape[1:]:
+        raise InputError(f"scans have shape {Y.shape[1:]}, blendshapes {B.shape[1:]}")
+    k, s = len(B), len(Y)
+    if k == 0:
+        return np.zeros((s, 0))
+    if guesses is not None:
+        guesses = np.asarray(guesses, dtype=np.float64)
+        if guesses.shape != (s, k):
+            raise InputError(f"weight guesses must be ({s}, {k}), got {guesses.shape}")
+    P, q, scale = weight_qp_terms(B, Y, sparseness, closeness, guesses)
+    lb, ub = np.full(k, float(lower)), np.full(k, float(upper))
+    W = np.empty((s, k))
+    if solver == "lsq_linear":
+        if sparseness:
+            raise InputError("solver lsq_linear cannot handle a sparseness term; use clarabel")
+        from scipy.optimize import lsq_linear
+
+        for j in range(s):
+            Pj = P if P.ndim == 2 else P[j]
+            # P = L L^T, q = -L b  ->  ||L^T w - b||^2 has the same minimiser
+            L = np.linalg.cholesky(Pj)
+            b = -np.linalg.solve(L, q[j])
+            W[j] = lsq_linear(L.T, b, bounds=(lb, ub), method="bvls").x
+        return W
+    if solver != "clarabel":
+        raise InputError(f"unknown weight solver {solver!r}; use clarabel or lsq_linear")
+    import scipy.sparse as sp
+    from qpsolvers import solve_qp
+
+    Psp = sp.csc_matrix(P) if P.ndim == 2 else None
+    for j in range(s):
+        Pj = Psp if Psp is not None else sp.csc_matrix(P[j])
+        w = solve_qp(Pj / scale, q[j] / scale, lb=lb, ub=ub, solver="clarabel",
+                     tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10)
+        if w is None or not np.isfinite(w).all():
+            raise InputError(f"weight QP failed for scan {j}")
+        W[j] = np.clip(w, lb, ub)
+    return W

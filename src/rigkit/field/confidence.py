@@ -1,0 +1,90 @@
+"""Projected bones, per-face bone weights and bone confidence.
+
+For face ``f`` and bone ``b`` (unit direction ``b^``):
+
+* projected bone ``v_{b,f}``: ``b^`` projected onto the face plane, normalised,
+  as a complex number in the face frame (zero when the bone is normal to the
+  face; such a pair has zero confidence anyway);
+* face weight ``w_{b,f}``: mean of the three vertex weights of bone ``b``;
+* perpendicularity ``p_{b,f} = 1 - |b^ . n_f|`` (the absolute value makes it
+  independent of the normal's orientation);
+* dominance ``d_f = 1 - (w_(1) - w_(2))``, one minus the gap between the largest
+  and second largest face weight;
+* confidence ``c_{b,f} = p_{b,f} d_f`` where both are ``>= 0.5``, else 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigkit.core.skeleton import Skeleton
+from rigkit.field.frames import FaceFrames
+
+#: both perpendicularity and dominance must reach this for a non-zero confidence
+CONFIDENCE_THRESHOLD = 0.5
+
+
+def bone_directions(skeleton: Skeleton) -> np.ndarray:
+    """Unit direction (b, 3) of every bone, from its first joint to its second."""
+    D = skeleton.C[skeleton.BE[:, 1]] - skeleton.C[skeleton.BE[:, 0]]
+    return D / np.linalg.norm(D, axis=1)[:, None]
+
+
+def project_bones(frames: FaceFrames, skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
+    """Bones projected into every face.
+
+    Returns
+    -------
+    v : (m, b) complex array
+        Unit projected bone direction in each face frame (0 where undefined).
+    p : (m, b) float array
+        Perpendicularity ``1 - |b^ . n_f|`` in [0, 1].
+    """
+    D = bone_directions(skeleton)
+    z = frames.B1 @ D.T + 1j * (frames.B2 @ D.T)  # in-plane component
+    dn = np.abs(frames.N @ D.T)
+    r = np.abs(z)
+    ok = r > 1e-12
+    v = np.divide(z, r, out=np.zeros_like(z), where=ok)
+    return v, np.clip(1.0 - dn, 0.0, 1.0)
+
+
+def face_weights(F: np.ndarray, W: np.ndarray) -> np.ndarray:
+    """Per-face bone weights (m, b): mean of the face's vertex weights."""
+    return np.asarray(W)[np.asarray(F)].mean(axis=1)
+
+
+def dominance(Wf: np.ndarray) -> np.ndarray:
+    """``1 - (largest - second largest)`` face weight, per face (m,)."""
+    if Wf.shape[1] == 1:
+        return 1.0 - Wf[:, 0]
+    top2 = -np.partition(-Wf, 1, axis=1)[:, :2]
+    return 1.0 - (top2[:, 0] - top2[:, 1])
+
+
+def bone_confidence(frames: FaceFrames, F: np.ndarray, skeleton: Skeleton, W: np.ndarray):
+    """Projected bones, face weights and confidence for every (face, bone) pair.
+
+    Parameters
+    ----------
+    frames : FaceFrames
+    F : (m, 3) int array
+    skeleton : Skeleton
+    W : (n, b) float array
+        Per-vertex skinning weights.
+
+    Returns
+    -------
+    v : (m, b) complex array
+        Unit projected bones.
+    Wf : (m, b) float array
+        Face weights.
+    c : (m, b) float array
+        Confidence ``p d`` where ``p >= 0.5`` and ``d >= 0.5``, else 0.
+    """
+    v, p = project_bones(frames, skeleton)
+    Wf = face_weights(F, W)
+    d = dominance(Wf)[:, None]
+    c = np.where((p >= CONFIDENCE_THRESHOLD) & (d >= CONFIDENCE_THRESHOLD), p * d, 0.0)
+    c = np.where(np.abs(v) > 0, c, 0.0)
+    return v, Wf, c

@@ -1,0 +1,190 @@
+"""Per-face tangent frames, edge topology and the discrete Levi-Civita connection.
+
+A tangent vector ``t`` of face ``f`` is stored as the complex number
+``(t . B1_f) + i (t . B2_f)`` where ``B1_f`` is the face's first edge
+``V[F[f,1]] - V[F[f,0]]`` normalised, ``N_f`` the unit normal and
+``B2_f = N_f x B1_f``. Every frame is right-handed around the normal, so
+multiplying by ``i`` turns a vector counter-clockwise seen from outside.
+
+Across an interior edge the two faces are unfolded about the hinge: the unit
+edge vector ``E`` lies in both planes, with complex coordinates ``e_f`` and
+``e_g``. Transport from ``f`` to ``g`` keeps the angle to the edge,
+``z_g = z_f * e_g / e_f`` (the connection Directional and libigl use).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+
+
+@dataclass(frozen=True, eq=False)
+class FaceFrames:
+    """Orthonormal per-face frames.
+
+    Attributes
+    ----------
+    B1, B2, N : (m, 3) float arrays
+        First tangent axis, second tangent axis (``N x B1``) and unit normal.
+    area : (m,) float array
+        Face areas.
+    """
+
+    B1: np.ndarray
+    B2: np.ndarray
+    N: np.ndarray
+    area: np.ndarray
+
+    def to_complex(self, T: np.ndarray) -> np.ndarray:
+        """Complex coordinates of 3D vectors ``T`` (m, 3) or (m, k, 3) in each face's frame.
+
+        The normal component is dropped (this *is* the projection onto the face plane).
+        """
+        T = np.asarray(T, dtype=np.float64)
+        if T.ndim == 2:
+            return np.einsum("ij,ij->i", T, self.B1) + 1j * np.einsum("ij,ij->i", T, self.B2)
+        return np.einsum("ikj,ij->ik", T, self.B1) + 1j * np.einsum("ikj,ij->ik", T, self.B2)
+
+    def to_3d(self, Z: np.ndarray) -> np.ndarray:
+        """3D vectors from complex coordinates ``Z`` (m,) -> (m, 3) or (m, k) -> (m, k, 3)."""
+        Z = np.asarray(Z)
+        if Z.ndim == 1:
+            return Z.real[:, None] * self.B1 + Z.imag[:, None] * self.B2
+        return Z.real[:, :, None] * self.B1[:, None, :] + Z.imag[:, :, None] * self.B2[:, None, :]
+
+
+def face_frames(V: np.ndarray, F: np.ndarray) -> FaceFrames:
+    """Frames ``B1`` (first edge), ``B2 = N x B1`` and normals ``N`` of every face.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    FaceFrames
+    """
+    V = np.asarray(V, dtype=np.float64)
+    e1 = V[F[:, 1]] - V[F[:, 0]]
+    e2 = V[F[:, 2]] - V[F[:, 0]]
+    n = np.cross(e1, e2)
+    nn = np.linalg.norm(n, axis=1)
+    N = n / nn[:, None]
+    B1 = e1 / np.linalg.norm(e1, axis=1)[:, None]
+    B2 = np.cross(N, B1)
+    return FaceFrames(B1=B1, B2=B2, N=N, area=0.5 * nn)
+
+
+@dataclass(frozen=True, eq=False)
+class EdgeTopology:
+    """Interior edges with their two faces, and per-vertex angle defects.
+
+    Attributes
+    ----------
+    EV : (e, 2) int array
+        Interior edges ``(a, b)`` oriented so that face ``EF[:, 0]`` contains
+        the half-edge ``a -> b`` and ``EF[:, 1]`` contains ``b -> a``.
+    EF : (e, 2) int array
+        The two faces of each interior edge (``f`` left of ``a -> b``, ``g`` right).
+    boundary_vertex : (n,) bool array
+        Vertices on a boundary edge (their index is not defined).
+    n_boundary_edges : int
+    angle_defect : (n,) float array
+        ``2 pi - sum of corner angles`` at interior vertices, ``pi - sum`` at
+        boundary vertices (geodesic curvature), 0 at unused vertices.
+    used_vertex : (n,) bool array
+        Vertices referenced by a face.
+    """
+
+    EV: np.ndarray
+    EF: np.ndarray
+    boundary_vertex: np.ndarray
+    n_boundary_edges: int
+    angle_defect: np.ndarray
+    used_vertex: np.ndarray
+
+
+def corner_angles(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """Interior angle (m, 3) at each corner of each triangle."""
+    A = np.empty(F.shape, dtype=np.float64)
+    for k in range(3):
+        p = V[F[:, k]]
+        a = V[F[:, (k + 1) % 3]] - p
+        b = V[F[:, (k + 2) % 3]] - p
+        A[:, k] = np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
+    return A
+
+
+def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
+    """Interior edges, their faces and the angle defects of ``mesh``.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Must be edge-manifold and consistently oriented; boundary edges are
+        allowed (they carry no smoothness term and their vertices no index).
+    what : str
+        Named in the error message.
+
+    Raises
+    ------
+    InputError
+        Non-manifold edges or inconsistent orientation.
+    """
+    F = mesh.F
+    n, m = mesh.n_vertices, mesh.n_faces
+    nm = mesh.nonmanifold_edges
+    if len(nm):
+        raise InputError(
+            f"{what} needs an edge-manifold mesh; {len(nm)} edges have more than two faces "
+            f"(first: vertices {nm[0][0]}-{nm[0][1]})",
+            mesh.source,
+        )
+    if not mesh._consistently_oriented:
+        raise InputError(f"{what} needs consistently oriented faces; some edges are used twice in the same direction",
+                         mesh.source)
+    a = F.reshape(-1)  # half-edge k of face f starts at F[f, k]
+    b = F[:, [1, 2, 0]].reshape(-1)
+    face = np.repeat(np.arange(m), 3)
+    key = a * n + b
+    twin_key = b * n + a
+    order = np.argsort(key)
+    pos = np.searchsorted(key[order], twin_key)
+    pos = np.minimum(pos, len(key) - 1)
+    twin = order[pos]
+    has_twin = key[twin] == twin_key
+    sel = has_twin & (a < b)
+    EV = np.stack([a[sel], b[sel]], axis=1)
+    EF = np.stack([face[sel], face[twin[sel]]], axis=1)
+    bnd = ~has_twin
+    boundary_vertex = np.zeros(n, bool)
+    boundary_vertex[a[bnd]] = True
+    boundary_vertex[b[bnd]] = True
+    used = np.zeros(n, bool)
+    used[F.ravel()] = True
+    angsum = np.bincount(F.ravel(), weights=corner_angles(mesh.V, F).ravel(), minlength=n)
+    defect = np.where(boundary_vertex, np.pi, 2.0 * np.pi) - angsum
+    defect[~used] = 0.0
+    return EdgeTopology(EV=EV, EF=EF, boundary_vertex=boundary_vertex, n_boundary_edges=int(bnd.sum()),
+                        angle_defect=defect, used_vertex=used)
+
+
+def edge_vectors_in_frames(V: np.ndarray, frames: FaceFrames, topo: EdgeTopology) -> tuple[np.ndarray, np.ndarray]:
+    """Unit interior-edge vector ``V[b] - V[a]`` in the frames of its two faces.
+
+    Returns
+    -------
+    ef, eg : (e,) complex arrays of modulus 1.
+    """
+    E = V[topo.EV[:, 1]] - V[topo.EV[:, 0]]
+    E = E / np.linalg.norm(E, axis=1)[:, None]
+    f, g = topo.EF[:, 0], topo.EF[:, 1]
+    ef = np.einsum("ij,ij->i", E, frames.B1[f]) + 1j * np.einsum("ij,ij->i", E, frames.B2[f])
+    eg = np.einsum("ij,ij->i", E, frames.B1[g]) + 1j * np.einsum("ij,ij->i", E, frames.B2[g])
+    # E lies in both planes, so |ef| = |eg| = 1 up to rounding; renormalise.
+    return ef / np.abs(ef), eg / np.abs(eg)

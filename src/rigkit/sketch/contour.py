@@ -1,0 +1,270 @@
+"""Strokes: validation, repair and isodistance resampling of closed 2-D outlines.
+
+A stroke is a sequence of canvas points ``[[x, y], ...]`` (pixels, y down). It
+is turned into a simple, counter-clockwise polygon (in the y-up camera plane)
+resampled at a fixed arc length, which is what the chordal axis and the
+inflation need.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+
+#: the gap between a stroke's ends, as a fraction of its length, above which it is "open"
+OPEN_GAP_FRACTION = 0.2
+
+
+def parse_stroke(stroke, source="stroke", min_points: int = 3) -> np.ndarray:
+    """Check a stroke and return it as a (n, 2) float array.
+
+    Parameters
+    ----------
+    stroke : array-like (n, 2)
+        Points ``[x, y]``.
+    source : str
+        Name used in error messages.
+    min_points : int
+        Minimum number of distinct points.
+
+    Returns
+    -------
+    P : (n, 2) float array with consecutive duplicates removed.
+    """
+    try:
+        P = np.asarray(stroke, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError("stroke must be a list of [x, y] number pairs", source) from None
+    if P.ndim != 2 or P.shape[1] != 2:
+        raise InputError(f"stroke must be a list of [x, y] pairs, got shape {P.shape}", source)
+    if not np.isfinite(P).all():
+        raise InputError("stroke has non-finite coordinates", source)
+    if len(P):
+        keep = np.ones(len(P), bool)
+        keep[1:] = np.any(np.abs(np.diff(P, axis=0)) > 1e-9, axis=1)
+        P = P[keep]
+    if len(P) > 1 and np.all(np.abs(P[0] - P[-1]) <= 1e-9):
+        P = P[:-1]
+    n_distinct = len(np.unique(np.round(P, 9), axis=0)) if len(P) else 0
+    if n_distinct < min_points:
+        raise InputError(f"stroke has {n_distinct} distinct points; at least {min_points} are needed", source)
+    return P
+
+
+def signed_area(P: np.ndarray) -> float:
+    """Shoelace area of a closed polygon (positive when counter-clockwise, y up)."""
+    x, y = P[:, 0], P[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def segments_cross(P: np.ndarray) -> np.ndarray:
+    """Pairs (i, j) of non-adjacent edges of the closed polygon ``P`` that intersect.
+
+    Edge ``i`` joins ``P[i]`` and ``P[i+1]``. Vectorised over all pairs (the
+    polygons here have a few hundred vertices).
+    """
+    n = len(P)
+    A, B = P, np.roll(P, -1, axis=0)
+    i, j = np.triu_indices(n, k=2)
+    keep = ~((i == 0) & (j == n - 1))
+    i, j = i[keep], j[keep]
+    a, b, c, d = A[i], B[i], A[j], B[j]
+
+    def orient(p, q, r):
+        return (q[:, 0] - p[:, 0]) * (r[:, 1] - p[:, 1]) - (q[:, 1] - p[:, 1]) * (r[:, 0] - p[:, 0])
+
+    o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+    hit = (o1 * o2 <= 0) & (o3 * o4 <= 0)
+    # collinear, disjoint segments satisfy the test with all zeros: check overlap
+    col = (o1 == 0) & (o2 == 0)
+    if col.any():
+        lo1, hi1 = np.minimum(a, b), np.maximum(a, b)
+        lo2, hi2 = np.minimum(c, d), np.maximum(c, d)
+        overlap = np.all((lo1 <= hi2) & (lo2 <= hi1), axis=1)
+        hit = np.where(col, overlap, hit)
+    return np.stack([i[hit], j[hit]], axis=1)
+
+
+def resample_closed(P: np.ndarray, spacing: float, min_points: int = 12) -> np.ndarray:
+    """Resample a closed polyline at (nearly) equal arc length ``spacing``."""
+    Q = np.vstack([P, P[:1]])
+    seg = np.linalg.norm(np.diff(Q, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    L = s[-1]
+    n = max(int(round(L / spacing)), min_points)
+    t = np.linspace(0.0, L, n, endpoint=False)
+    x = np.interp(t, s, Q[:, 0])
+    y = np.interp(t, s, Q[:, 1])
+    return np.stack([x, y], axis=1)
+
+
+@dataclass(frozen=True)
+class Outline:
+    """A simple counter-clockwise polygon ready for the chordal axis.
+
+    Attributes
+    ----------
+    P : (n, 2) float array
+        Resampled outline, counter-clockwise, no self-intersections.
+    raw : (k, 2) float array
+        The (repaired) outline before resampling, counter-clockwise.
+    repaired : str
+        Empty, or what was repaired ("self-intersections", "touching").
+    """
+
+    P: np.ndarray
+    raw: np.ndarray
+    repaired: str = ""
+
+
+def _cross_section_regions(P: np.ndarray, close: float):
+    """Union (non-zero fill), closing by ``close``; returns the region polygons."""
+    import manifold3d as m3d
+
+    cs = m3d.CrossSection([np.ascontiguousarray(P)], m3d.FillRule.NonZero)
+    if close > 0:
+        cs = cs.offset(close, m3d.JoinType.Round, circular_segments=16).offset(
+            -close, m3d.JoinType.Round, circular_segments=16
+        )
+    comps = cs.decompose()
+    regions = []
+    for c in comps:
+        polys = [np.asarray(p, dtype=np.float64) for p in c.to_polygons()]
+        regions.append((abs(c.area()), polys))
+    regions.sort(key=lambda r: -r[0])
+    return regions
+
+
+def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> Outline:
+    """Turn a (y-up) stroke into a simple resampled counter-clockwise outline.
+
+    Parameters
+    ----------
+    stroke_xy : (n, 2) float array
+        Closed stroke in a y-up plane (the last point is joined to the first).
+    spacing : float
+        Isodistance: arc length between resampled points.
+    source : str
+        Name for error messages.
+
+    Returns
+    -------
+    Outline
+
+    Notes
+    -----
+    An *open* stroke (ends apart by more than ``OPEN_GAP_FRACTION`` of its
+    length) is refused. A stroke that crosses or touches itself is repaired:
+    the region it encloses (non-zero winding) is closed morphologically by
+    half the spacing, which merges touching pieces; if that still leaves
+    several separate regions of similar size, or a hole, the stroke is
+    refused, because a part is one genus-0 solid.
+    """
+    P = np.asarray(stroke_xy, dtype=np.float64)
+    seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
+    length = float(seg.sum())
+    gap = float(np.linalg.norm(P[-1] - P[0]))
+    if length <= 0:
+        raise InputError("stroke has zero length", source)
+    if gap > OPEN_GAP_FRACTION * (length + gap):
+        raise InputError(
+            f"stroke is open: its ends are {gap:.1f} px apart ({100 * gap / (length + gap):.0f}% of its length); "
+            "draw a closed outline",
+            source,
+        )
+    area = signed_area(P)
+    ext = float(np.linalg.norm(P.max(0) - P.min(0)))
+    if abs(area) < 1e-3 * ext * ext:
+        raise InputError("stroke encloses no area (it is a line or a scribble)", source)
+    if area < 0:
+        P = P[::-1]
+    repaired = ""
+    Q = resample_closed(P, spacing)
+    bad = len(segments_cross(Q)) > 0 or len(segments_cross(P)) > 0 if len(P) < 3000 else len(segments_cross(Q)) > 0
+    if bad or _min_nonadjacent_gap(Q) < 0.25 * spacing:
+        regions = _cross_section_regions(P, 0.5 * spacing)
+        if not regions:
+            raise InputError("stroke encloses no area after removing self-intersections", source)
+        total = sum(r[0] for r in regions)
+        if len(regions) > 1 and regions[1][0] > 0.05 * total:
+            raise InputError(
+                f"stroke crosses itself and encloses {len(regions)} separate regions; draw one simple outline",
+                source,
+            )
+        polys = regions[0][1]
+        outer = max(polys, key=lambda p: abs(signed_area(p)))
+        holes = [p for p in polys if p is not outer]
+        hole_area = sum(abs(signed_area(p)) for p in holes)
+        if hole_area > 0.01 * abs(signed_area(outer)):
+            raise InputError("stroke touches itself and encloses a hole; a part must be a single solid outline", source)
+        P = outer if signed_area(outer) > 0 else outer[::-1]
+        Q = resample_closed(P, spacing)
+        if len(segments_cross(Q)):
+            raise InputError("stroke crosses itself and could not be repaired", source)
+        repaired = "self-intersections" if bad else "touching"
+    return Outline(P=Q, raw=P, repaired=repaired)
+
+
+def _min_nonadjacent_gap(Q: np.ndarray) -> float:
+    """Smallest distance between vertices more than 3 steps apart along the outline."""
+    from scipy.spatial import cKDTree
+
+    n = len(Q)
+    tree = cKDTree(Q)
+    d, idx = tree.query(Q, k=min(8, n))
+    steps = np.abs(idx - np.arange(n)[:, None])
+    steps = np.minimum(steps, n - steps)
+    far = steps > 3
+    if not far.any():
+        return np.inf
+    return float(d[far].min())
+
+
+def read_cdt_outline(path) -> list[np.ndarray]:
+    """Read a CDT test outline (``nV nE`` then ``x y`` lines then ``i j`` lines).
+
+    Returns the closed loops as (k, 2) arrays, in file order of their first vertex.
+    """
+    from pathlib import Path
+
+    path = Path(path)
+    try:
+        tokens = path.read_text().split()
+        nv, ne = int(tokens[0]), int(tokens[1])
+        vals = np.asarray(tokens[2 : 2 + 2 * nv + 2 * ne], dtype=np.float64)
+        V = vals[: 2 * nv].reshape(nv, 2)
+        E = vals[2 * nv :].reshape(ne, 2).astype(np.int64)
+    except (OSError, ValueError, IndexError) as exc:
+        raise InputError(f"cannot read CDT outline ({exc})", path) from None
+    nxt = {}
+    for a, b in E.tolist():
+        nxt.setdefault(a, []).append(b)
+    seen: set = set()
+    loops = []
+    for start in range(nv):
+        if start in seen or start not in nxt:
+            continue
+        loop = [start]
+        seen.add(start)
+        cur = nxt[start][0]
+        while cur != start and cur not in seen:
+            loop.append(cur)
+            seen.add(cur)
+            cur = nxt.get(cur, [start])[0]
+        loops.append(V[loop])
+    return loops
+
+
+def fit_to_canvas(P: np.ndarray, canvas=(800, 600), margin: float = 0.15, flip_y: bool = True) -> np.ndarray:
+    """Scale and translate 2-D points (y up) into canvas pixels (y down)."""
+    P = np.asarray(P, dtype=np.float64)
+    lo, hi = P.min(0), P.max(0)
+    w, h = canvas
+    s = (1 - 2 * margin) * min(w / max(hi[0] - lo[0], 1e-12), h / max(hi[1] - lo[1], 1e-12))
+    Q = (P - (lo + hi) / 2) * s
+    if flip_y:
+        Q[:, 1] = -Q[:, 1]
+    return Q + np.array([w / 2, h / 2])
