@@ -26,6 +26,7 @@ def gltf_validate():
     ``numWarnings``, ``messages``, ``errors``, ``warnings``, ...). Fails (never
     skips) when Node.js or the npm package ``gltf-validator`` is missing.
     """
-    from tests.gltf_tools import validate_glb
+    from tests.gltf_tools import require_validator, validate_glb
 
+    require_validator()  # fail early, with install instructions, if node or the package is missing
     return validate_glb

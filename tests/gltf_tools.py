@@ -1,7 +1,9 @@
 """Run the Khronos glTF validator (npm ``gltf-validator``) from Python tests.
 
 ``validate_glb(path)`` runs ``node tests/tools/validate_gltf.mjs path`` and
-returns the validator's report for that file as a dict with, at the top level:
+returns the validator's report for that file: the validator's own dict
+(``uri``, ``validatorVersion``, ``issues`` with ``numErrors`` ... and
+``messages``, ``info``) with these keys added at the top level:
 
 ``numErrors``, ``numWarnings``, ``numInfos``, ``numHints`` : int
     Issue counts.
@@ -12,7 +14,8 @@ returns the validator's report for that file as a dict with, at the top level:
     ``"CODE pointer: message"`` lines for the errors / warnings, for
     readable assertion messages.
 ``info`` : dict
-    The validator's summary (counts of nodes, primitives, ...), may be empty.
+    The validator's summary (``hasSkins``, ``hasMorphTargets``,
+    ``totalVertexCount``, ``maxInfluences``, ...), may be empty.
 ``report`` : dict
     The full, unmodified validator report.
 
@@ -31,6 +34,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "tests" / "tools" / "validate_gltf.mjs"
 VALIDATOR_DIR = ROOT / "node_modules" / "gltf-validator"
+
+
+def require_validator() -> str:
+    """Path of the ``node`` binary; ``RuntimeError`` saying how to install what is missing."""
+    return _node()
 
 
 def _node() -> str:
@@ -72,6 +80,7 @@ def validate_glb(path, timeout: float = 120.0) -> dict:
     issues = report.get("issues", {})
     messages = list(issues.get("messages", []))
     return {
+        **report,  # the validator's own keys: uri, validatorVersion, issues, info, ...
         "numErrors": int(issues.get("numErrors", 0)),
         "numWarnings": int(issues.get("numWarnings", 0)),
         "numInfos": int(issues.get("numInfos", 0)),

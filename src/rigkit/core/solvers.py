@@ -105,3 +105,79 @@ def solve_constrained(A: sp.spmatrix, B: np.ndarray, known: np.ndarray, values: 
     X[known] = values
     X[free] = factorize(Aff, what=what).solve(rhs).reshape(len(free), -1)
     return X
+
+
+def fill_reducing_order(G: sp.spmatrix) -> np.ndarray:
+    """A fill-reducing ordering (AMD through CHOLMOD, else reverse Cuthill-McKee) of the graph of ``G``.
+
+    Useful for block systems: order the small graph (e.g. faces), then expand
+    every node to its block of unknowns.
+    """
+    G = sp.csc_matrix(G)
+    pattern = sp.csc_matrix((np.ones(G.nnz), G.indices, G.indptr), shape=G.shape)
+    pattern = pattern + pattern.T + sp.identity(G.shape[0], format="csc") * G.shape[0]
+    if HAVE_CHOLMOD:
+        from sksparse.cholmod import analyze
+
+        return np.asarray(analyze(pattern.tocsc(), ordering_method="amd").P(), dtype=np.int64)
+    from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+    return np.asarray(reverse_cuthill_mckee(pattern.tocsr(), symmetric_mode=True), dtype=np.int64)
+
+
+class HermitianFactor:
+    """Cholesky factor of a complex Hermitian (or real symmetric) positive definite matrix.
+
+    Solves with CHOLMOD's complex mode when available, SuperLU otherwise. With
+    ``order`` (a permutation) the matrix is factorised in that order, which
+    skips CHOLMOD's own ordering step (the caller knows the block structure).
+    """
+
+    def __init__(self, A: sp.spmatrix, order=None, what: str = "system"):
+        A = sp.csc_matrix(A)
+        if A.shape[0] != A.shape[1]:
+            raise ValueError(f"matrix must be square, got {A.shape}")
+        if not np.isfinite(A.data).all():
+            raise SingularSystemError(f"{what} matrix has non-finite entries")
+        self.what = what
+        self.shape = A.shape
+        self.order = None if order is None else np.asarray(order, dtype=np.int64)
+        if self.order is not None:
+            A = A[self.order][:, self.order].tocsc()
+        self.dtype = np.complex128 if np.iscomplexobj(A.data) else np.float64
+        if HAVE_CHOLMOD:
+            from sksparse.cholmod import analyze
+
+            self.backend = "cholmod"
+            try:
+                sym = analyze(A, ordering_method="natural" if self.order is not None else "default")
+                self._f = sym.cholesky(A)
+            except CholmodNotPositiveDefiniteError as exc:
+                raise SingularSystemError(f"{what} matrix is not positive definite ({exc})") from None
+        else:
+            self.backend = "superlu"
+            try:
+                self._f = spla.splu(A, permc_spec="NATURAL" if self.order is not None else "MMD_AT_PLUS_A")
+            except RuntimeError as exc:
+                raise SingularSystemError(f"{what} matrix is singular ({exc})") from None
+
+    def solve(self, B: np.ndarray) -> np.ndarray:
+        B = np.asarray(B)
+        dtype = np.result_type(B.dtype, self.dtype)
+        B = B.astype(dtype, copy=False)
+        if self.order is not None:
+            B = B[self.order]
+        X = self._f(B) if self.backend == "cholmod" else self._f.solve(B)
+        X = np.asarray(X)
+        if self.order is not None:
+            Y = np.empty_like(X)
+            Y[self.order] = X
+            X = Y
+        if not np.isfinite(X).all():
+            raise SingularSystemError(f"{self.what} is singular: the solve produced non-finite values")
+        return X
+
+
+def factorize_hermitian(A: sp.spmatrix, order=None, what: str = "system") -> HermitianFactor:
+    """Factorise a sparse Hermitian positive definite matrix (complex or real) once."""
+    return HermitianFactor(A, order=order, what=what)

@@ -110,18 +110,23 @@ class GradientOperator:
         G[..., 2, 2] -= 1.0
         return G
 
-    def apply(self, deltas) -> np.ndarray:
-        """Delta gradients ``A x`` of vertex offsets (with fourth-vertex offsets from the offsets' own normals is
-        NOT what this does: fourth vertices get zero offset). Mainly for tests."""
-        X = np.zeros((self.n + self.m, 3))
-        X[: self.n] = deltas
-        return np.transpose((self.A @ X).reshape(self.m, 3, 3), (0, 2, 1))
+    def apply(self, X) -> np.ndarray:
+        """Delta gradients of full offsets ``X`` (n+m, 3) or (k, n+m, 3) (fourth vertices included), linear in ``X``."""
+        X = np.asarray(X, dtype=np.float64)
+        single = X.ndim == 2
+        if single:
+            X = X[None]
+        k = len(X)
+        Y = self.A @ np.transpose(X, (1, 0, 2)).reshape(self.n + self.m, 3 * k)  # (3m, 3k)
+        G = np.transpose(Y.reshape(self.m, 3, k, 3), (2, 0, 3, 1))  # (k, m, d, c)
+        return G[0] if single else G
 
-    def solve(self, D) -> np.ndarray:
+    def solve(self, D, full: bool = False) -> np.ndarray:
         """Vertex offsets whose delta gradients best match ``D`` (m,3,3) or (k,m,3,3) -> (n,3) or (k,n,3).
 
         Minimises ``sum_t area_t ||grad_t(x) - D_t||_F^2`` with the fixed
         vertices held at zero offset, for all ``k`` fields with one factorisation.
+        With ``full`` the fourth-vertex offsets are returned too: (k, n+m, 3).
         """
         D = np.asarray(D, dtype=np.float64)
         single = D.ndim == 3
@@ -131,14 +136,15 @@ class GradientOperator:
         # rhs row (t, c), column (shape, d) = D[shape, t, d, c]
         rhs = np.transpose(D, (1, 3, 0, 2)).reshape(3 * self.m, 3 * k)
         Xf = self.factor.solve(self.AfT_W @ rhs)
+        nn = self.n + self.m if full else self.n
         X = np.zeros((self.n + self.m, 3 * k))
         X[self.free] = Xf
-        out = np.transpose(X[: self.n].reshape(self.n, k, 3), (1, 0, 2))
+        out = np.transpose(X[:nn].reshape(nn, k, 3), (1, 0, 2))
         return out[0] if single else out
 
 
 def deformation_transfer(source_neutral, source_deltas, target_neutral, F, fixed=None, operator=None,
-                         source_gradients=None):
+                         source_gradients=None, full: bool = False):
     """Transfer blendshape offsets from a source neutral to a target neutral of the same topology.
 
     Parameters
@@ -154,7 +160,10 @@ def deformation_transfer(source_neutral, source_deltas, target_neutral, F, fixed
     operator : GradientOperator, optional
         A factorised operator on ``target_neutral`` to reuse.
     source_gradients : (k, m, 3, 3) array, optional
-        Precomputed source delta gradients (e.g. combo correctives).
+        Precomputed source delta gradients (e.g. combo correctives); then
+        ``source_deltas`` is ignored.
+    full : bool
+        Return the fourth-vertex offsets too, (k, n+m, 3).
 
     Returns
     -------
@@ -179,15 +188,12 @@ def deformation_transfer(source_neutral, source_deltas, target_neutral, F, fixed
         operator = GradientOperator(T0, F, fixed=fixed)
     R, _, _ = procrustes(T0, S0, scale=True)  # target -> source
     if source_gradients is None:
-        src = GradientOperator.__new__(GradientOperator)
-        src.F = F
-        src.Q = np.linalg.inv(triangle_frames(S0, F))
-        source_gradients = src.gradients(S0 + np.asarray(source_deltas, dtype=np.float64))
+        source_gradients = shape_gradients(S0, S0 + np.asarray(source_deltas, dtype=np.float64), F)
     G = R.T @ np.asarray(source_gradients, dtype=np.float64) @ R  # the gradients in the target frame
-    return operator.solve(G), operator
+    return operator.solve(G, full=full), operator
 
 
-def source_gradients(source_neutral, source_shapes, F) -> np.ndarray:
+def shape_gradients(source_neutral, source_shapes, F) -> np.ndarray:
     """Delta gradients (k, m, 3, 3) of full source shapes (k, n, 3) relative to ``source_neutral``."""
     F = np.asarray(F, dtype=np.int64)
     Q = np.linalg.inv(triangle_frames(np.asarray(source_neutral, dtype=np.float64), F))

@@ -8,28 +8,29 @@ from rigkit.core.errors import InputError
 
 
 def weight_qp_terms(deltas, offsets, sparseness=0.0, closeness=0.0, guesses=None):
-    """The dense QP ``min 1/2 w^T P w + q^T w`` for each scan (shared ``P``, one ``q`` per scan).
+    """The dense QP ``min 1/2 w^T P w + q^T w`` for each scan (``P`` shared or one per scan).
 
-    See :func:`fit_weights` for the parameters. Returns ``P`` (k, k), ``q`` (s, k), ``scale``.
+    See :func:`fit_weights` for the parameters. Returns ``P`` (k, k) or (s, k, k), ``q`` (s, k).
     """
     B = np.asarray(deltas, dtype=np.float64)
     k = len(B)
     Bm = B.reshape(k, -1)  # (k, 3n)
     Y = np.asarray(offsets, dtype=np.float64).reshape(len(offsets), -1)  # (s, 3n)
     H = Bm @ Bm.T
-    scale = float(np.trace(H)) / max(k, 1) or 1.0
-    q = -(Y @ Bm.T) + sparseness * scale
-    P = H + 1e-12 * scale * np.eye(k)
+    size = np.diag(H).copy()  # squared size of each blendshape
+    size = np.maximum(size, 1e-12 * (size.max() or 1.0))
+    q = -(Y @ Bm.T) + sparseness * size
+    P = H + 1e-12 * np.diag(size)
     if guesses is not None and closeness > 0:
         G = np.asarray(guesses, dtype=np.float64)
         mask = np.isfinite(G)
         # the closeness term differs per scan (which weights have guesses), so P does too
         Ps = np.broadcast_to(P, (len(Y), k, k)).copy()
         idx = np.arange(k)
-        Ps[:, idx, idx] += closeness * scale * mask
-        q = q - closeness * scale * np.where(mask, G, 0.0)
-        return Ps, q, scale
-    return P, q, scale
+        Ps[:, idx, idx] += closeness * size * mask
+        q = q - closeness * size * np.where(mask, G, 0.0)
+        return Ps, q
+    return P, q
 
 
 def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0, guesses=None,
@@ -38,12 +39,14 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
 
     For every scan ``j`` solves the QP
 
-    ``min_w ||sum_i w_i B_i - Y_j||^2 + 2 s c sum_i w_i + c_g c sum_{i guessed} (w_i - g_ji)^2``,
+    ``min_w ||sum_i w_i B_i - Y_j||^2 + 2 s sum_i c_i w_i + c_g sum_{i guessed} c_i (w_i - g_ji)^2``,
     ``lower <= w <= upper``,
 
-    where ``c = trace(B^T B) / k`` (the mean squared size of a blendshape)
-    makes ``s`` (sparseness) and ``c_g`` (closeness) independent of the units
-    and of the mesh size. With ``w >= 0`` the L1 sparseness term is linear.
+    where ``c_i = ||B_i||^2`` (the squared size of blendshape ``i``) makes
+    ``s`` (sparseness) and ``c_g`` (closeness) independent of the units, of the
+    mesh size and of how large each blendshape is. With ``w >= 0`` the L1
+    sparseness term is linear. The QP is solved in the variables
+    ``u_i = sqrt(c_i) w_i`` (unit-diagonal Hessian) for accuracy.
 
     Parameters
     ----------
@@ -80,8 +83,12 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
         guesses = np.asarray(guesses, dtype=np.float64)
         if guesses.shape != (s, k):
             raise InputError(f"weight guesses must be ({s}, {k}), got {guesses.shape}")
-    P, q, scale = weight_qp_terms(B, Y, sparseness, closeness, guesses)
-    lb, ub = np.full(k, float(lower)), np.full(k, float(upper))
+    P, q = weight_qp_terms(B, Y, sparseness, closeness, guesses)
+    d = np.sqrt(np.maximum(np.einsum("ij,ij->i", B.reshape(k, -1), B.reshape(k, -1)), 1e-300))
+    d = np.maximum(d, 1e-6 * d.max())
+    P = P / d[:, None] / d[None, :]  # unit-diagonal problem in u = d * w
+    q = q / d
+    lb, ub = float(lower) * d, float(upper) * d
     W = np.empty((s, k))
     if solver == "lsq_linear":
         if sparseness:
@@ -93,8 +100,8 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
             # P = L L^T, q = -L b  ->  ||L^T w - b||^2 has the same minimiser
             L = np.linalg.cholesky(Pj)
             b = -np.linalg.solve(L, q[j])
-            W[j] = lsq_linear(L.T, b, bounds=(lb, ub), method="bvls").x
-        return W
+            W[j] = lsq_linear(L.T, b, bounds=(lb, ub), method="bvls").x / d
+        return np.clip(W, lower, upper)
     if solver != "clarabel":
         raise InputError(f"unknown weight solver {solver!r}; use clarabel or lsq_linear")
     import scipy.sparse as sp
@@ -103,9 +110,9 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
     Psp = sp.csc_matrix(P) if P.ndim == 2 else None
     for j in range(s):
         Pj = Psp if Psp is not None else sp.csc_matrix(P[j])
-        w = solve_qp(Pj / scale, q[j] / scale, lb=lb, ub=ub, solver="clarabel",
-                     tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10)
-        if w is None or not np.isfinite(w).all():
+        u = solve_qp(Pj, q[j], lb=lb, ub=ub, solver="clarabel",
+                     tol_gap_abs=1e-12, tol_gap_rel=1e-12, tol_feas=1e-12)
+        if u is None or not np.isfinite(u).all():
             raise InputError(f"weight QP failed for scan {j}")
-        W[j] = np.clip(w, lb, ub)
-    return W
+        W[j] = u / d
+    return np.clip(W, lower, upper)

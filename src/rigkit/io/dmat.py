@@ -41,6 +41,8 @@ def read_dmat(path) -> np.ndarray:
         need = 8 * rows * cols
         if len(body) < need:
             raise InputError(f"truncated binary DMAT: {len(body)} bytes of data, expected {need}", p)
+        if len(body) > need:
+            raise InputError(f"binary DMAT has {len(body)} bytes of data, expected {need} for {rows}x{cols}", p)
         A = np.frombuffer(body[:need], dtype="<f8").reshape(cols, rows).T.copy()
     else:
         try:

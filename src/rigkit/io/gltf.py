@@ -25,7 +25,6 @@ from __future__ import annotations
 import json
 import struct
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pygltflib as g
@@ -158,9 +157,14 @@ def skin_influences(mesh: Mesh, skeleton: Skeleton, W, k: int = MAX_INFLUENCES, 
     fallback = np.clip(W, 0.0, None).sum(axis=1) <= 0
     if fallback.any():
         C, BE = skeleton.C, skeleton.BE
-        d2 = _point_segment_d2(mesh.V[fallback], C[BE[:, 0]], C[BE[:, 1]])
+        X = mesh.V[fallback]
+        step = max(1, 2**20 // skeleton.n_bones)  # bound the (points, bones, 3) temporaries
+        nearest = np.concatenate([
+            np.argmin(_point_segment_d2(X[i : i + step], C[BE[:, 0]], C[BE[:, 1]]), axis=1)
+            for i in range(0, len(X), step)
+        ])
         idx[fallback] = 0
-        idx[fallback, 0] = np.argmin(d2, axis=1)
+        idx[fallback, 0] = nearest
         w[fallback] = 0.0
         w[fallback, 0] = 1.0
     n, kk = idx.shape
@@ -209,8 +213,9 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
         weights are all zero (or negative) are bound fully to their nearest
         bone.
     morph_deltas : (k, n, 3) array, optional
-        Per-target vertex displacements, written as ``POSITION`` morph
-        targets (default weights 0).
+        Per-target vertex displacements, written as float32 ``POSITION``
+        morph targets with exact accessor bounds (default weights 0). A
+        single (n, 3) array is taken as one target.
     morph_names : sequence of str, optional
         One name per target (default ``target0``, ...), stored in the glTF
         mesh's ``extras.targetNames``.

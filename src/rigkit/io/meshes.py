@@ -39,14 +39,13 @@ def _triangulate(polys: list, source) -> tuple[np.ndarray, np.ndarray]:
     return F, owner
 
 
-def _make_mesh(V, polys, source) -> Mesh:
+def _make_mesh(V, polys, source, base: int = 1) -> Mesh:
+    """``base`` is the file's first index (OBJ 1, OFF 0), used in messages only."""
     if len(polys) == 0:
         raise InputError("mesh has no faces", source)
     if len(V) == 0:
         raise InputError("mesh has no vertices", source)
     n = len(V)
-    for k, p in enumerate(polys):  # range check before triangulating (clear message)
-        pass
     F, owner = _triangulate(polys, source)
     all_tri = all(len(p) == 3 for p in polys)
     polygons = None if all_tri else [np.asarray(p, dtype=np.int64) for p in polys]
@@ -54,14 +53,16 @@ def _make_mesh(V, polys, source) -> Mesh:
     if bad.any():
         row = int(np.argmax(bad.any(axis=1)))
         raise InputError(
-            f"face {int(owner[row])} has vertex index {int(F[row][bad[row]][0]) + 1} out of range 1..{n}", source
+            f"face {int(owner[row])} has vertex index {int(F[row][bad[row]][0]) + base} "
+            f"out of range {base}..{n - 1 + base}",
+            source,
         )
     return Mesh(V, F, polygons, None if polygons is None else owner, source=str(source))
 
 
 def _read_obj(path) -> Mesh:
     text = read_text(path)
-    vlines, polys = [], []
+    vlines, polys, seen = [], [], []
     for ln in text.splitlines():
         if ln.startswith("v "):
             vlines.append(ln[2:])
@@ -71,24 +72,24 @@ def _read_obj(path) -> Mesh:
                 polys.append([int(t.split("/", 1)[0]) for t in toks])
             except ValueError:
                 raise InputError(f"bad face line {ln.strip()!r}", path) from None
+            seen.append(len(vlines))  # negative indices count back from here
+    ntok = np.fromiter((len(v.split()) for v in vlines), dtype=np.int64, count=len(vlines))
+    if (ntok < 3).any():
+        k = int(np.argmax(ntok < 3))
+        raise InputError(f"vertex line {k + 1} ('v {vlines[k].strip()}') has fewer than 3 coordinates", path)
     try:
-        V = np.array(" ".join(vlines).split(), dtype=np.float64)
+        if (ntok == 3).all():
+            V = np.array(" ".join(vlines).split(), dtype=np.float64)
+        else:  # vertices may carry w or colours (x y z r g b): keep the first three
+            V = np.array([v.split()[:3] for v in vlines], dtype=np.float64)
     except ValueError:
         raise InputError("a vertex line has a coordinate that is not a number", path) from None
-    if V.size % 3 and vlines:
-        # vertices may carry colours (x y z r g b): parse per line
-        try:
-            V = np.array([[float(x) for x in v.split()[:3]] for v in vlines])
-        except ValueError:
-            raise InputError("a vertex line has a coordinate that is not a number", path) from None
     V = V.reshape(-1, 3)
-    n = len(V)
     fixed = []
-    for k, p in enumerate(polys):
-        q = [i - 1 if i > 0 else n + i for i in p]
+    for k, (p, nv) in enumerate(zip(polys, seen)):
         if 0 in p:
             raise InputError(f"face {k} uses index 0; OBJ indices start at 1", path)
-        fixed.append(q)
+        fixed.append([i - 1 if i > 0 else nv + i for i in p])
     return _make_mesh(V, fixed, path)
 
 
@@ -121,11 +122,13 @@ def _read_off(path) -> Mesh:
             if len(t) < k + 1:
                 raise InputError(f"truncated OFF face line {ln!r}", path)
             polys.append([int(x) for x in t[1 : k + 1]])
+    except InputError:
+        raise
     except ValueError:
         raise InputError("OFF contains a value that is not a number", path) from None
     if V.ndim != 2 or (nv and V.shape[1] != 3):
         raise InputError("OFF vertex lines need three coordinates", path)
-    return _make_mesh(V.reshape(-1, 3), polys, path)
+    return _make_mesh(V.reshape(-1, 3), polys, path, base=0)
 
 
 def _read_trimesh(path) -> Mesh:
@@ -139,6 +142,13 @@ def _read_trimesh(path) -> Mesh:
     V, F = np.asarray(tm.vertices), np.asarray(tm.faces)
     if len(F) == 0:
         raise InputError("mesh has no faces (empty or truncated file)", p)
+    if p.suffix.lower() == ".stl" and np.isfinite(V).all():
+        # STL is a triangle soup: merge exactly coincident corners (first-occurrence order)
+        _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)
+        order = np.argsort(first)
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        V, F = V[first[order]], rank[inv.ravel()][F]
     try:
         return Mesh(V, F, source=str(p))
     except InputError as err:
@@ -186,6 +196,10 @@ def write_mesh(path, mesh: Mesh, V=None) -> None:
     OBJ and OFF keep the original polygons; PLY and STL are written by trimesh.
     """
     V = mesh.V if V is None else np.asarray(V, dtype=np.float64)
+    if V.shape != mesh.V.shape:
+        raise InputError(f"new vertex positions have shape {V.shape}, the mesh has {mesh.V.shape}", path)
+    if not np.isfinite(V).all():
+        raise InputError("new vertex positions contain NaN or infinite values", path)
     suffix = Path(path).suffix.lower()
     polys = mesh.polygon_faces()
     if suffix == ".obj":

@@ -1,0 +1,299 @@
+"""The rig-guided PolyVector field, end to end: normalise, confidence, solve, match.
+
+``rig_field(mesh, skeleton, W, params)`` is the library entry point;
+``compute_rig_field`` adds the skinning-weight computation and
+``write_field_outputs`` writes what ``rigkit field`` writes.
+
+Normalisation: mesh and rig are mapped together by ``x -> s (x - min V)`` with
+``s = 1 / (largest bounding-box side of the mesh)``, so the mesh fits the unit
+cube. The energies are reported in that scale. The field itself is
+scale-invariant (every term scales with area) and is written in the original
+coordinates (the frames of a uniformly scaled mesh are the same).
+
+Boundary treatment: an open (edge-manifold, consistently oriented) mesh is
+accepted; boundary edges carry no smoothness term (natural boundary
+condition) and boundary vertices get no singularity index. The check that the
+rig lies inside the mesh (winding number of bone midpoints > 0.5) is only
+made on closed meshes.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+from rigkit.core.rig import check_weights
+from rigkit.core.skeleton import Skeleton
+from rigkit.field.confidence import bone_confidence
+from rigkit.field.frames import FaceFrames, edge_topology, edge_vectors_in_frames, face_frames
+from rigkit.field.matching import Singularities, principal_matching, singularities
+from rigkit.field.polyvector import (
+    FieldParams,
+    SolveInfo,
+    ccw_vectors,
+    energies,
+    polyvector_roots,
+    solve_polyvector,
+)
+
+#: a bone counts as inside the mesh if the winding number at its midpoint exceeds this
+INSIDE_WINDING = 0.5
+
+N_DIRECTIONS = 4
+
+
+@dataclass(eq=False)
+class FieldResult:
+    """A rig-guided PolyVector field and everything computed on the way.
+
+    Attributes
+    ----------
+    X0, X2 : (m,) complex
+        PolyVector coefficients per face (face frames).
+    Z : (m, 4) complex
+        The four vectors per face, counter-clockwise.
+    raw : (m, 4, 3) float
+        The same vectors in 3D, original mesh coordinates (Directional raw field).
+    frames : FaceFrames
+    matching, effort : (e,) int, (e,) float
+        Principal matching and effort on interior edges (``topology.EF``).
+    sings : Singularities
+    energies : dict
+        ``alignment``, ``smoothness``, ``orthogonality`` (unweighted, unit-cube scale)
+        and ``total`` (weighted sum).
+    confidence : (m, b) float
+    face_weights : (m, b) float
+    W : (n, b) float
+        The vertex weights used.
+    scale : float
+        Normalisation factor ``s``.
+    info : SolveInfo
+    """
+
+    mesh: Mesh
+    skeleton: Skeleton
+    params: FieldParams
+    X0: np.ndarray
+    X2: np.ndarray
+    Z: np.ndarray
+    raw: np.ndarray
+    frames: FaceFrames
+    topology: object
+    matching: np.ndarray
+    effort: np.ndarray
+    sings: Singularities
+    energies: dict
+    confidence: np.ndarray
+    face_weights: np.ndarray
+    W: np.ndarray
+    scale: float
+    info: SolveInfo
+    bones_inside: np.ndarray
+    faces_undetermined: int
+    time_field_s: float
+    time_weights_s: float = 0.0
+    weights_source: str = "given"
+    timings: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        """The statistics ``rigkit field --json`` writes."""
+        e = self.energies
+        return {
+            "vertices": self.mesh.n_vertices,
+            "faces": self.mesh.n_faces,
+            "joints": self.skeleton.n_joints,
+            "bones": self.skeleton.n_bones,
+            **self.params.to_dict(),
+            "energy_alignment": e["alignment"],
+            "energy_smoothness": e["smoothness"],
+            "energy_orthogonality": e["orthogonality"],
+            "energy_total": e["total"],
+            "singularities": self.sings.count,
+            "singularity_index_sum": self.sings.index_sum,
+            "euler_characteristic": self.mesh.euler_characteristic if self.mesh.is_closed else None,
+            "time_field_s": self.time_field_s,
+            "time_weights_s": self.time_weights_s,
+            "weights": self.weights_source,
+            "alignment_active": self.info.alignment_active,
+            "solve_mode": self.info.mode,
+            "note": None if self.info.alignment_active else (
+                "no alignment: lambda_align is 0 or every bone confidence is zero; the field is the "
+                "smoothest cross field (smoothness and orthogonality only)"),
+            "faces_with_confidence": int(np.count_nonzero(self.confidence.max(axis=1) > 0)) if self.confidence.size else 0,
+            "faces_undetermined": self.faces_undetermined,
+            "boundary_edges": int(self.topology.n_boundary_edges),
+            "bones_inside": int(self.bones_inside.sum()),
+            "unit_cube_scale": self.scale,
+            "timings_s": self.timings,
+        }
+
+
+def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
+    """``(s, offset)`` with ``s (V - offset)`` inside the unit cube, touching it."""
+    lo = V.min(axis=0)
+    ext = float(np.max(V.max(axis=0) - lo))
+    if ext <= 0:
+        raise InputError("mesh has zero extent")
+    return 1.0 / ext, lo
+
+
+def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = None) -> FieldResult:
+    """Rig-guided PolyVector field of ``mesh`` for ``skeleton`` with vertex weights ``W``.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Triangle mesh, edge-manifold and consistently oriented (closed, or
+        open with the boundary treatment described in the module docstring).
+    skeleton : Skeleton
+    W : (n, b) float array
+        Skinning weights, one column per bone.
+    params : FieldParams, optional
+
+    Returns
+    -------
+    FieldResult
+
+    Raises
+    ------
+    InputError
+        Non-manifold mesh, weights of the wrong shape, a closed mesh with no
+        bone inside it, or weights for which no field is determined.
+    """
+    params = FieldParams() if params is None else params
+    t0 = time.perf_counter()
+    tm = {}
+    W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "weights")
+    if skeleton.n_bones == 0:
+        raise InputError("the rig has no bones", skeleton.source)
+    topo = edge_topology(mesh)
+    s, off = normalise_to_unit_cube(mesh.V)
+    Vs = s * (mesh.V - off)
+    Cs = s * (skeleton.C - off)
+    sk = Skeleton(Cs, skeleton.BE, skeleton.names, skeleton.source)
+    tm["topology"] = time.perf_counter() - t0
+
+    t = time.perf_counter()
+    if mesh.is_closed:
+        from rigkit.core.operators import winding_number
+
+        mid = 0.5 * (Cs[skeleton.BE[:, 0]] + Cs[skeleton.BE[:, 1]])
+        inside = winding_number(Vs, mesh.F, mid) > INSIDE_WINDING
+        if not inside.any():
+            raise InputError(
+                f"no bone of the rig lies inside the mesh (winding number at every bone midpoint <= {INSIDE_WINDING}); "
+                "are the mesh and the rig in the same coordinates?",
+                skeleton.source,
+            )
+    else:
+        inside = np.ones(skeleton.n_bones, bool)
+    tm["inside_check"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    frames = face_frames(Vs, mesh.F)
+    ef, eg = edge_vectors_in_frames(Vs, frames, topo)
+    v, Wf, c = bone_confidence(frames, mesh.F, sk, np.clip(W, 0.0, 1.0))
+    kappa = c * Wf * frames.area[:, None]
+    tm["frames_confidence"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    X0, X2, info = solve_polyvector(params, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg)
+    tm["solve"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    u1, u2 = polyvector_roots(X0, X2)
+    Z = ccw_vectors(u1, u2)
+    matching, effort = principal_matching(Z, topo.EF, ef, eg)
+    interior = topo.used_vertex & ~topo.boundary_vertex
+    sings = singularities(effort, topo.EV, topo.angle_defect, interior, N_DIRECTIONS)
+    tm["matching"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    diam = (frames.area[topo.EF[:, 0]] + frames.area[topo.EF[:, 1]]) / 3.0
+    E = energies(X0, X2, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg, diam=diam)
+    E["total"] = (params.lambda_align * E["alignment"] + params.lambda_smooth * E["smoothness"]
+                  + params.lambda_orth * E["orthogonality"])
+    raw = frames.to_3d(Z)
+    scale_x = np.abs(np.concatenate([X0, X2]))
+    undetermined = int(np.count_nonzero(np.maximum(np.abs(X0), np.abs(X2)) <= 1e-6 * max(scale_x.max(), 1e-300)))
+    tm["energies_output"] = time.perf_counter() - t
+    for name, arr in (("X0", X0), ("X2", X2), ("raw", raw)):
+        if not np.isfinite(arr).all():  # pragma: no cover - guarded by the solver
+            raise InputError(f"the field solve produced non-finite {name}")
+    return FieldResult(
+        mesh=mesh, skeleton=skeleton, params=params, X0=X0, X2=X2, Z=Z, raw=raw, frames=frames,
+        topology=topo, matching=matching, effort=effort, sings=sings, energies=E, confidence=c,
+        face_weights=Wf, W=W, scale=s, info=info, bones_inside=inside, faces_undetermined=undetermined,
+        time_field_s=time.perf_counter() - t0, timings=tm,
+    )
+
+
+def compute_rig_field(mesh: Mesh, skeleton: Skeleton, *, W=None, skinning: str = "bbw",
+                      params: FieldParams | None = None) -> FieldResult:
+    """:func:`rig_field`, computing the weights first when ``W`` is None.
+
+    ``skinning`` is ``"bbw"`` or ``"heat"`` (through
+    ``rigkit.skinning.weights.compute_weights``). The weight time is reported
+    separately (``time_weights_s``).
+    """
+    tw = 0.0
+    source = "given"
+    if W is None:
+        if skinning not in ("bbw", "heat"):
+            raise InputError(f"unknown skinning method {skinning!r}; choose bbw or heat", "--skinning")
+        try:
+            from rigkit.skinning.weights import compute_weights
+        except ImportError:  # pragma: no cover - depends on the skinning module being installed
+            raise InputError("skinning weights are not available in this build (rigkit.skinning.weights); "
+                             "pass --weights W.dmat", "--skinning") from None
+        t = time.perf_counter()
+        W = compute_weights(mesh, skeleton, skinning)
+        W = getattr(W, "W", W)
+        tw = time.perf_counter() - t
+        source = skinning
+    res = rig_field(mesh, skeleton, W, params)
+    res.time_weights_s = tw
+    res.weights_source = source
+    return res
+
+
+def write_field_outputs(outdir, result: FieldResult, *, png: bool = False) -> list:
+    """Write ``field.rawfield``, ``singularities.sings``, ``weights.dmat`` (and, with ``png``, figures).
+
+    Everything is rendered in memory first, then each file is written
+    atomically, so an error never leaves a partial set of outputs.
+
+    Returns
+    -------
+    list of written paths
+    """
+    from pathlib import Path
+
+    from rigkit.field.directional_io import rawfield_text, sings_text
+    from rigkit.io.atomic import write_bytes_atomic, write_text_atomic
+    from rigkit.io.dmat import write_dmat
+
+    out = Path(outdir)
+    texts = {
+        out / "field.rawfield": rawfield_text(result.raw),
+        out / "singularities.sings": sings_text(N_DIRECTIONS, result.sings.vertices, result.sings.indices),
+    }
+    pngs = {}
+    if png:
+        from rigkit.viz.field import field_figures
+
+        pngs = {out / name: data for name, data in field_figures(result).items()}
+    written = []
+    for p, text in texts.items():
+        write_text_atomic(p, text)
+        written.append(p)
+    write_dmat(out / "weights.dmat", result.W)
+    written.append(out / "weights.dmat")
+    for p, data in pngs.items():
+        write_bytes_atomic(p, data)
+        written.append(p)
+    return written

@@ -1,0 +1,363 @@
+r"""Rig-guided PolyVector fields: energies, their discretisation and the solve.
+
+Representation
+--------------
+Each face ``f`` carries two directions ``u, v`` (the four vectors
+``u, v, -u, -v``), complex numbers in the face frame (see
+:mod:`rigkit.field.frames`), encoded by the even polynomial
+
+.. math:: P_f(z) = z^4 + X_{2,f} z^2 + X_{0,f},\qquad
+          X_2 = -(u^2+v^2),\quad X_0 = u^2 v^2 .
+
+The unknowns are the coefficient pairs ``x_f = (X0_f, X2_f)`` in
+:math:`\mathbb{C}^2`. ``u^2, v^2`` are the roots of ``w^2 + X2 w + X0``.
+
+Alignment: the distance to a set of PolyVectors
+------------------------------------------------
+For a unit projected bone ``v`` (``|v| = 1``) let
+:math:`S_v = \{x : P_x(v) = 0\} = \{x : X_0 + v^2 X_2 = -v^4\}`.
+With :math:`a = (1, v^2)` this is the affine hyperplane
+:math:`\{x : a^{\mathsf T} x = -v^4\}` of :math:`\mathbb{C}^2`. For the
+standard Hermitian norm the closest point of ``S_v`` to ``x`` is
+:math:`x - \bar a\,(a^{\mathsf T}x + v^4)/\|a\|^2` (the correction is
+parallel to :math:`\bar a`, the normal of the hyperplane under
+:math:`\langle y, x\rangle = y^{\mathsf H} x`, and it makes
+:math:`a^{\mathsf T} x' = -v^4`), so
+
+.. math:: \operatorname{dist}^2(x, S_v) = \frac{|a^{\mathsf T}x + v^4|^2}{\|a\|^2}
+          = \frac{|v^4 + X_2 v^2 + X_0|^2}{1 + |v|^4} = \tfrac12 |P_x(v)|^2 .
+
+The thesis writes this projection as ``A A^{-1}`` with an invertible 2x2
+``A``; that product is the identity and would make the energy vanish. The
+formula above is the intended squared distance. Summed with weights:
+
+.. math:: E_a = \sum_{f,b} c_{b,f}\, w_{b,f}\, A_f\, \tfrac12\,|X_{0,f} + v_{b,f}^2 X_{2,f} + v_{b,f}^4|^2 .
+
+Each (face, bone) pair contributes one complex least-squares row
+:math:`\sqrt{\kappa}\,(X_0 + v^2 X_2 + v^4)`, :math:`\kappa = c w A / 2`:
+to the Hermitian matrix ``H`` the rank-1 block
+:math:`\kappa\,\bar a a^{\mathsf T} = \kappa\begin{pmatrix}1 & v^2\\ \bar v^2 & 1\end{pmatrix}`
+and to the right-hand side :math:`g = -\kappa\,\bar a\, v^4 = -\kappa\,(v^4, v^2)`.
+One bone per face leaves a line of minimisers: the block is rank 1.
+
+Smoothness
+----------
+For an interior edge ``e = (f, g)`` with unit edge vector ``e_f`` (in ``f``'s
+frame) and ``e_g`` (in ``g``'s), a coefficient of degree ``d`` (``d = 4`` for
+``X0``, ``d = 2`` for ``X2``) is compared after expressing both in the
+edge-aligned frame:
+
+.. math:: E_s = \sum_e D_e \sum_{m\in\{0,2\}} |X_{m,f}\,\bar e_f^{\,d_m} - X_{m,g}\,\bar e_g^{\,d_m}|^2 .
+
+(``X0`` is a product of four vectors, so it rotates with the fourth power of
+the frame; ``X2`` with the second.) A parallel field on a developable surface
+has the same angle to every edge in both faces, so every term vanishes; the
+thesis drops the conjugates and loses that property. ``D_e`` is the area of the
+diamond spanned by the edge and the two face centroids; each half is a
+triangle with base ``|e|`` and height one third of the face's height, so
+:math:`D_e = (A_f + A_g)/3`. To ``H``: :math:`D_e` on both diagonals and
+:math:`-D_e\, e_f^{d}\,\bar e_g^{d}` at ``(f, g)`` (and its conjugate at
+``(g, f)``).
+
+Orthogonality
+-------------
+:math:`E_o = \sum_f A_f |X_{2,f}|^2` (``X2 = 0`` exactly when ``v = \pm i u``).
+
+Solve
+-----
+The objective :math:`\lambda_a E_a + \lambda_s E_s + \lambda_o E_o` is the
+Hermitian quadratic form :math:`x^{\mathsf H} H x - 2\,\mathrm{Re}(x^{\mathsf H} g) + \mathrm{const}`;
+its minimiser solves :math:`H x = g`. ``H`` is assembled in one shot (COO) and
+solved as the real symmetric system of twice the size,
+:math:`\begin{pmatrix}H_r & -H_i\\ H_i & H_r\end{pmatrix}
+\begin{pmatrix}x_r\\ x_i\end{pmatrix} = \begin{pmatrix}g_r\\ g_i\end{pmatrix}`,
+with CHOLMOD (:func:`rigkit.core.solvers.factorize`); on this machine that was
+faster than CHOLMOD's complex mode (see ``bench/field_table.py``).
+
+Regulariser. ``H`` can be singular: a face whose bones all have zero
+confidence and ``lambda_smooth = 0`` leaves ``X0`` free; a single bone per
+face with only alignment leaves a line. rigkit always adds
+:math:`\tau \sum_f A_f (|X_0|^2 + |X_2|^2)` with
+``tau = REGULARISER * (lambda_a + lambda_s + lambda_o)``, ``REGULARISER = 1e-9``.
+Where the minimiser is unique this moves it by about ``1e-9`` (relative);
+where it is not, it selects the minimiser of least area-weighted norm (the
+limit of Tikhonov regularisation), e.g. the orthogonal cross ``(v, i v / sqrt 2)``
+for one bone and alignment only. Faces that nothing constrains get ``x = 0``
+(no directions; counted in ``FieldResult.faces_undetermined``).
+
+No alignment. If ``lambda_align = 0`` or every confidence is zero the
+objective is homogeneous and its minimiser is the zero field. rigkit then
+returns the smoothest *non-zero* field instead: ``X2 = 0`` (what orthogonality
+asks, and the least-norm choice for the smoothness of ``X2``) and ``X0`` the
+eigenvector of the smallest eigenvalue of :math:`L_4 y = \mu M y`
+(``L_4`` the degree-4 block of the smoothness energy, ``M = diag(A_f)``),
+normalised so that :math:`\sum_f A_f |X_0|^2 = \sum_f A_f`. With
+``lambda_smooth = 0`` as well nothing determines ``X0``, and that is an
+:class:`~rigkit.core.InputError`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from rigkit.core.errors import InputError
+from rigkit.core.solvers import factorize
+
+#: relative Tikhonov weight added to every face (see the module docstring)
+REGULARISER = 1e-9
+
+
+@dataclass(frozen=True)
+class FieldParams:
+    """Weights of the rig-guided PolyVector energy.
+
+    Parameters
+    ----------
+    lambda_align : float
+        Weight of the alignment energy (default 0.65, the thesis' value).
+    lambda_smooth : float
+        Weight of the smoothness energy (default 0.2).
+    lambda_orth : float
+        Weight of the orthogonality energy (default 0.15).
+
+    Notes
+    -----
+    Any non-negative triple with a positive sum is accepted;
+    :meth:`preset` gives the thesis' four settings.
+    """
+
+    lambda_align: float = 0.65
+    lambda_smooth: float = 0.2
+    lambda_orth: float = 0.15
+
+    def __post_init__(self):
+        for name in ("lambda_align", "lambda_smooth", "lambda_orth"):
+            val = getattr(self, name)
+            try:
+                val = float(val)
+            except (TypeError, ValueError):
+                raise InputError(f"{name} must be a number, got {val!r}") from None
+            if not np.isfinite(val) or val < 0:
+                raise InputError(f"{name} must be a finite non-negative number, got {val}")
+            object.__setattr__(self, name, val)
+        if self.lambda_align + self.lambda_smooth + self.lambda_orth <= 0:
+            raise InputError("lambda_align, lambda_smooth and lambda_orth are all zero: nothing to minimise")
+
+    @classmethod
+    def preset(cls, name: str) -> "FieldParams":
+        """``default`` (0.65/0.2/0.15) or ``alignment``/``smoothness``/``orthogonality``
+        (0.999 for the named energy, 0.0005 for the other two)."""
+        try:
+            a, s, o = _PRESETS[name]
+        except KeyError:
+            raise InputError(f"unknown preset {name!r}; choose one of {', '.join(_PRESETS)}") from None
+        return cls(a, s, o)
+
+    def replace(self, **kw) -> "FieldParams":
+        kw = {k: v for k, v in kw.items() if v is not None}
+        return dataclasses.replace(self, **kw)
+
+    def to_dict(self) -> dict:
+        return {"lambda_align": self.lambda_align, "lambda_smooth": self.lambda_smooth,
+                "lambda_orth": self.lambda_orth}
+
+
+_PRESETS = {
+    "default": (0.65, 0.2, 0.15),
+    "alignment": (0.999, 0.0005, 0.0005),
+    "smoothness": (0.0005, 0.999, 0.0005),
+    "orthogonality": (0.0005, 0.0005, 0.999),
+}
+PRESETS = tuple(_PRESETS)
+
+
+# --------------------------------------------------------------------------- energy pieces
+def alignment_terms(v: np.ndarray, kappa: np.ndarray):
+    """Per-face sums of the alignment blocks.
+
+    Parameters
+    ----------
+    v : (m, b) complex
+        Unit projected bones.
+    kappa : (m, b) float
+        ``c w A`` per (face, bone) (before the factor 1/2 of the distance).
+
+    Returns
+    -------
+    k0 : (m,) float
+        Diagonal weight ``sum_b kappa/2`` (same on X0 and X2 since |v| = 1).
+    k02 : (m,) complex
+        ``sum_b kappa/2 v^2``: the (X0, X2) entry of H.
+    g0, g2 : (m,) complex
+        Right-hand side ``-sum_b kappa/2 (v^4, v^2)``.
+    """
+    k = 0.5 * kappa
+    v2 = v * v
+    return k.sum(1), (k * v2).sum(1), -(k * v2 * v2).sum(1), -(k * v2).sum(1)
+
+
+def smoothness_matrix(m: int, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray, diam: np.ndarray, d: int) -> sp.csr_matrix:
+    """Hermitian (m, m) matrix of ``sum_e D_e |y_f conj(e_f)^d - y_g conj(e_g)^d|^2``."""
+    f, g = EF[:, 0], EF[:, 1]
+    off = -diam * (ef ** d) * np.conj(eg ** d)
+    rows = np.concatenate([f, g, f, g])
+    cols = np.concatenate([f, g, g, f])
+    vals = np.concatenate([diam, diam, off, np.conj(off)]).astype(np.complex128)
+    return sp.csr_matrix((vals, (rows, cols)), shape=(m, m))
+
+
+def energies(X0, X2, *, area, v, kappa, EF, ef, eg, diam) -> dict:
+    """The three energies of a PolyVector field, from their definitions.
+
+    Returns
+    -------
+    dict with ``alignment``, ``smoothness``, ``orthogonality`` (unweighted).
+    """
+    v2 = v * v
+    Pv = v2 * v2 + X2[:, None] * v2 + X0[:, None]
+    Ea = float(np.sum(0.5 * kappa * np.abs(Pv) ** 2))
+    f, g = EF[:, 0], EF[:, 1]
+    Es = float(np.sum(diam * (np.abs(X0[f] * np.conj(ef) ** 4 - X0[g] * np.conj(eg) ** 4) ** 2
+                              + np.abs(X2[f] * np.conj(ef) ** 2 - X2[g] * np.conj(eg) ** 2) ** 2)))
+    Eo = float(np.sum(area * np.abs(X2) ** 2))
+    return {"alignment": Ea, "smoothness": Es, "orthogonality": Eo}
+
+
+def _real_form(H: sp.spmatrix) -> sp.csc_matrix:
+    """``[[Re H, -Im H], [Im H, Re H]]`` assembled in one shot."""
+    H = H.tocoo()
+    n = H.shape[0]
+    r, c, hr, hi = H.row, H.col, H.data.real, H.data.imag
+    rows = np.concatenate([r, r, r + n, r + n])
+    cols = np.concatenate([c, c + n, c, c + n])
+    vals = np.concatenate([hr, -hi, hi, hr])
+    keep = vals != 0
+    return sp.csc_matrix((vals[keep], (rows[keep], cols[keep])), shape=(2 * n, 2 * n))
+
+
+@dataclass
+class SolveInfo:
+    mode: str  # "linear" or "eigen"
+    alignment_active: bool
+    regulariser: float
+    eigenvalue: float | None = None
+
+
+def solve_polyvector(params: FieldParams, *, area, v, kappa, EF, ef, eg) -> tuple[np.ndarray, np.ndarray, SolveInfo]:
+    """Minimise ``lambda_a E_a + lambda_s E_s + lambda_o E_o`` over (X0, X2).
+
+    Parameters
+    ----------
+    params : FieldParams
+    area : (m,) float
+        Face areas (unit-cube scale).
+    v : (m, b) complex
+        Unit projected bones.
+    kappa : (m, b) float
+        ``c_{b,f} w_{b,f} A_f``.
+    EF : (e, 2) int
+        Interior edges' faces.
+    ef, eg : (e,) complex
+        Unit edge vector in both frames.
+
+    Returns
+    -------
+    X0, X2 : (m,) complex arrays
+    info : SolveInfo
+
+    Raises
+    ------
+    InputError
+        When no field is determined (only orthogonality, or only alignment
+        with zero confidence everywhere).
+    """
+    m = area.shape[0]
+    la, ls, lo = params.lambda_align, params.lambda_smooth, params.lambda_orth
+    diam = (area[EF[:, 0]] + area[EF[:, 1]]) / 3.0
+    align_active = la > 0 and bool(np.any(kappa > 0))
+    tau = REGULARISER * (la + ls + lo)
+    if not align_active:
+        if ls <= 0:
+            why = "lambda_align is 0" if la <= 0 else "every bone confidence is zero"
+            raise InputError(
+                f"no field is determined: {why} and lambda_smooth is 0, so nothing constrains X0 "
+                "(orthogonality alone only asks X2 = 0)"
+            )
+        X0, mu = _smoothest_x0(m, EF, ef, eg, diam, area, ls)
+        return X0, np.zeros(m, np.complex128), SolveInfo("eigen", False, tau, mu)
+
+    k0, k02, g0, g2 = alignment_terms(v, kappa)
+    idx = np.arange(m)
+    # diagonal blocks, alignment coupling and the regulariser in one COO
+    rows = [idx, idx + m, idx, idx + m]
+    cols = [idx, idx + m, idx + m, idx]
+    vals = [la * k0 + tau * area, la * k0 + lo * area + tau * area, la * k02, la * np.conj(k02)]
+    H = sp.csr_matrix((np.concatenate(vals).astype(np.complex128), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(2 * m, 2 * m))
+    if ls > 0 and len(EF):
+        f, g = EF[:, 0], EF[:, 1]
+        off0 = -ls * diam * (ef ** 4) * np.conj(eg ** 4)
+        off2 = -ls * diam * (ef ** 2) * np.conj(eg ** 2)
+        dd = ls * diam
+        rows = np.concatenate([f, g, f, g, f + m, g + m, f + m, g + m])
+        cols = np.concatenate([f, g, g, f, f + m, g + m, g + m, f + m])
+        vals = np.concatenate([dd, dd, off0, np.conj(off0), dd, dd, off2, np.conj(off2)])
+        H = H + sp.csr_matrix((vals, (rows, cols)), shape=(2 * m, 2 * m))
+    gvec = np.concatenate([la * g0, la * g2])
+    A = _real_form(H)
+    rhs = np.concatenate([gvec.real, gvec.imag])
+    x = factorize(A, what="PolyVector").solve(rhs)
+    z = x[: 2 * m] + 1j * x[2 * m:]
+    return z[:m], z[m:], SolveInfo("linear", True, tau)
+
+
+def _smoothest_x0(m, EF, ef, eg, diam, area, ls):
+    """Smallest generalised eigenvector of the degree-4 smoothness block (shift-invert Lanczos)."""
+    import scipy.sparse.linalg as spla
+
+    L = _real_form(smoothness_matrix(m, EF, ef, eg, diam, 4))
+    M = sp.diags(np.concatenate([area, area]))
+    # shift so that L + s M is positive definite even when L has a null space
+    scale = float(L.diagonal().sum() / M.diagonal().sum()) if L.nnz else 1.0
+    shift = 1e-6 * max(scale, 1e-12)
+    fac = factorize((L + shift * M).tocsc(), what="PolyVector smoothness")
+    op = spla.LinearOperator(L.shape, matvec=fac.solve, dtype=np.float64)
+    v0 = np.concatenate([np.ones(m), np.zeros(m)])
+    try:
+        w, Y = spla.eigsh(L, k=1, M=M, sigma=-shift, which="LM", OPinv=op, v0=v0, tol=1e-10, maxiter=2000)
+    except spla.ArpackNoConvergence:  # pragma: no cover - Lanczos on a shifted SPD pencil converges
+        raise InputError("the smoothest-field eigen-solve did not converge") from None
+    y = Y[:, 0]
+    z = y[:m] + 1j * y[m:]
+    nrm = np.sqrt(np.sum(area * np.abs(z) ** 2) / np.sum(area))
+    z = z / nrm
+    # fix the arbitrary global phase deterministically: make the area-weighted mean real positive
+    s = np.sum(area * z)
+    if abs(s) > 1e-12:
+        z = z * (abs(s) / s)
+    return z, float(w[0]) * ls
+
+
+# --------------------------------------------------------------------------- roots
+def polyvector_roots(X0: np.ndarray, X2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The two directions ``u, v`` with ``X2 = -(u^2 + v^2)``, ``X0 = u^2 v^2``.
+
+    ``u^2, v^2`` are the roots of ``w^2 + X2 w + X0``; each direction is the
+    principal square root (its sign is immaterial: the field holds ``+-u, +-v``).
+    """
+    disc = np.sqrt(X2 * X2 - 4.0 * X0)
+    w1 = 0.5 * (-X2 + disc)
+    w2 = 0.5 * (-X2 - disc)
+    return np.sqrt(w1), np.sqrt(w2)
+
+
+def ccw_vectors(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The four vectors ``u, v, -u, -v`` (m, 4) sorted counter-clockwise by angle."""
+    Z = np.stack([u, v, -u, -v], axis=1)
+    ang = np.angle(Z)
+    order = np.argsort(ang, axis=1, kind="stable")
+    return np.take_along_axis(Z, order, axis=1)

@@ -1,0 +1,253 @@
+"""Pinocchio's bone heat skinning weights (Baran & Popovic 2007).
+
+Every vertex is attached to the nearest bone it can "see" (the segment from
+the vertex to the bone's closest point stays inside the mesh); the weights of
+bone ``j`` are the steady state of heat diffusion over the surface with that
+attachment as a source:
+
+.. math:: (-\\Delta + H)\\, w_j = H\\, p_j, \\qquad H_{ii} = c / d_i^2,
+
+where ``d_i`` is the distance from vertex ``i`` to its nearest visible bone and
+``p_j`` is 1 where bone ``j`` is that bone. All bones share one matrix, so it
+is factorised once.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import scipy.sparse as sp
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+from rigkit.core.operators import cotmatrix, massmatrix, winding_number
+from rigkit.core.skeleton import Skeleton
+from rigkit.core.solvers import factorize
+from rigkit.skinning.weights import SkinningResult, check_inputs, normalize_rows, point_segment_distances
+
+#: Pinocchio counts every visible bone within this factor of the nearest one.
+TIE_RATIO = 1.0001
+
+
+class _Stages:
+    """Times named stages and reports them to an optional progress callback."""
+
+    def __init__(self, progress):
+        self.progress = progress
+        self.timings: dict[str, float] = {}
+        self._name = None
+        self._t = 0.0
+        self._t0 = time.perf_counter()
+
+    def start(self, name: str) -> None:
+        self.stop()
+        if self.progress is not None:
+            self.progress(name)
+        self._name, self._t = name, time.perf_counter()
+
+    def stop(self) -> None:
+        if self._name is not None:
+            self.timings[self._name] = self.timings.get(self._name, 0.0) + time.perf_counter() - self._t
+            self._name = None
+
+    def finish(self) -> dict:
+        self.stop()
+        self.timings["total"] = time.perf_counter() - self._t0
+        return self.timings
+
+
+def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, ends: np.ndarray, skip: np.ndarray | float = 0.0) -> np.ndarray:
+    """Which segments ``starts[k] -> ends[k]`` cross the surface ``(V, F)``.
+
+    Parameters
+    ----------
+    V, F : the triangle mesh
+    tree : igl.AABB initialised on ``(V, F)``
+    starts, ends : (k, 3) float arrays
+    skip : float or (k,) float array
+        Hits closer than this distance to ``ends`` are ignored.
+
+    Returns
+    -------
+    (k,) bool array: True where a triangle is hit before ``ends``.
+
+    Notes
+    -----
+    One batched ray cast; a hit counts when its ray parameter is below
+    ``1 - skip / |ends - starts|``.
+    """
+    if len(starts) == 0:
+        return np.zeros(0, bool)
+    d = np.ascontiguousarray(ends - starts)
+    length = np.linalg.norm(d, axis=1)
+    limit = 1.0 - np.asarray(skip) / np.maximum(length, 1e-300)
+    fid, t, _ = tree.intersect_ray_first(V, F, np.ascontiguousarray(starts), d, min_t=1.0)
+    fid = np.asarray(fid)
+    t = np.asarray(t)
+    return (fid >= 0) & (np.nan_to_num(t, nan=np.inf) < limit)
+
+
+def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: float | None = None, tie_ratio: float = TIE_RATIO):
+    """Per vertex, the nearest bone visible from it (and its ties).
+
+    Parameters
+    ----------
+    mesh : Mesh
+    A, B : (b, 3) bone end points
+    skip : float, optional
+        Surface crossings closer than this to the vertex itself are ignored,
+        so the faces around a vertex never hide a bone from it (default:
+        a tenth of the mean edge length).
+    tie_ratio : float
+        Visible bones no further than ``tie_ratio`` times the nearest visible
+        one are attached too (Pinocchio uses 1.0001).
+
+    Returns
+    -------
+    attach : (n, b) bool array
+        Bones each vertex is attached to (at least one per vertex).
+    dist : (n,) float array
+        Distance to the attached bone(s).
+    unreached : (n,) bool array
+        Vertices that see no bone; they are attached to the nearest bone
+        regardless of visibility.
+
+    Notes
+    -----
+    Rays are cast from the bone point towards the vertex, so the only
+    crossings near the vertex (its own faces) come last and are cut off by
+    ``skip``. Candidates are tested nearest first, one batched ray cast per
+    rank, only for vertices that have not yet found a visible bone.
+    """
+    import igl
+
+    V, F = mesh.V, mesh.F
+    n, b = V.shape[0], A.shape[0]
+    D, T = point_segment_distances(V, A, B)
+    if skip is None:
+        E = mesh.edges
+        skip = 0.1 * float(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1).mean())
+    tree = igl.AABB()
+    tree.init(V, F)
+    order = np.argsort(D, axis=1, kind="stable")
+    tested = np.zeros((n, b), bool)
+    visible = np.zeros((n, b), bool)
+    found = np.zeros(n, bool)
+    for k in range(b):  # rounds over candidate rank; each round is one batched ray cast
+        rows = np.flatnonzero(~found)
+        if rows.size == 0:
+            break
+        cols = order[rows, k]
+        src = A[cols] + T[rows, cols][:, None] * (B[cols] - A[cols])
+        ok = ~segments_blocked(V, F, tree, src, V[rows], skip)
+        tested[rows, cols] = True
+        visible[rows[ok], cols[ok]] = True
+        found[rows[ok]] = True
+    unreached = ~found
+    dmin = np.where(visible, D, np.inf).min(axis=1)
+    dmin[unreached] = D[unreached].min(axis=1)
+    # Ties (Pinocchio's 1.0001 rule): other visible bones about as near.
+    near = (D <= tie_ratio * dmin[:, None]) & ~tested & found[:, None]
+    ri, ci = np.nonzero(near)
+    if ri.size:
+        src = A[ci] + T[ri, ci][:, None] * (B[ci] - A[ci])
+        ok = ~segments_blocked(V, F, tree, src, V[ri], skip)
+        visible[ri[ok], ci[ok]] = True
+    attach = visible & (D <= tie_ratio * dmin[:, None])
+    nearest = np.argmin(D, axis=1)
+    attach[np.flatnonzero(unreached), nearest[unreached]] = True
+    return attach, dmin, unreached
+
+
+def heat_weights(
+    mesh: Mesh,
+    skeleton: Skeleton,
+    *,
+    c: float = 1.0,
+    tie_ratio: float = TIE_RATIO,
+    skip: float | None = None,
+    progress=None,
+) -> SkinningResult:
+    """Bone heat skinning weights (Pinocchio, Baran & Popovic 2007).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Triangle surface; need not be closed (visibility then only counts the
+        faces that exist).
+    skeleton : Skeleton
+        Bones ``skeleton.BE``; point handles (joints on no bone) are ignored.
+    c : float
+        Heat weight: ``H_ii = c / d_i^2`` (Pinocchio uses 1).
+    tie_ratio : float
+        Visible bones within this factor of the nearest visible distance are
+        attached as well, sharing the source equally.
+    skip : float, optional
+        Surface crossings closer than this to a vertex do not hide a bone
+        from it (default: a tenth of the mean edge length).
+    progress : callable(str), optional
+        Called with each stage's name as it starts.
+
+    Returns
+    -------
+    SkinningResult
+        ``W`` (n, b) with rows summing to 1 (to 1e-12) and values in [0, 1];
+        ``unreached_vertices`` counts vertices that see no bone and were
+        attached to the nearest bone instead.
+
+    Notes
+    -----
+    The surface Laplacian is used in its mass-normalised form
+    ``Delta = M^{-1} L`` (``L`` the cotangent matrix, ``M`` the lumped
+    barycentric mass matrix), as Pinocchio does; multiplying the system by
+    ``M`` gives the symmetric positive definite ``(-L + M H) w = M H p``,
+    solved for all bones with one Cholesky factorisation. The solution is
+    clipped to [0, 1] and each row scaled to sum 1.
+    """
+    check_inputs(mesh, skeleton, "bone heat")
+    if not c > 0 or not np.isfinite(c):
+        raise InputError(f"heat weight c must be a positive number, got {c}", "c")
+    st = _Stages(progress)
+    V, F = mesh.V, mesh.F
+    BE = skeleton.BE
+    A, B = skeleton.C[BE[:, 0]], skeleton.C[BE[:, 1]]
+    warnings: list[str] = []
+
+    st.start("visibility")
+    mids = 0.5 * (A + B)
+    if mesh.is_closed:
+        inside = winding_number(V, F, np.vstack([mids, A, B])) > 0.5
+        nb = len(mids)
+        mid_in = inside[:nb]
+        if not mid_in.any() and not inside.any():
+            raise InputError("no bone of the skeleton lies inside the mesh", skeleton.source)
+        out_j = np.unique(np.concatenate([BE[:, 0][~inside[nb : 2 * nb]], BE[:, 1][~inside[2 * nb :]]]))
+        if out_j.size:
+            warnings.append(
+                f"{out_j.size} joints lie outside the mesh (first: joint {int(out_j[0])}); "
+                "vertices only attach to bone parts they can see"
+            )
+    attach, dist, unreached = visible_nearest_bones(mesh, A, B, skip=skip, tie_ratio=tie_ratio)
+    n_unreached = int(unreached.sum())
+    if n_unreached:
+        warnings.append(f"{n_unreached} vertices see no bone; they are attached to the nearest bone")
+
+    st.start("laplacian")
+    L = cotmatrix(V, F)
+    m = massmatrix(V, F).diagonal()
+    floor = 1e-6 * mesh.bbox_diagonal
+    H = c / np.maximum(dist, floor) ** 2
+    MH = m * H
+    Amat = (-L + sp.diags(MH)).tocsc()
+    P = attach / attach.sum(axis=1, keepdims=True)
+
+    st.start("factorize")
+    fac = factorize(Amat, what="bone heat system")
+    st.start("solve")
+    W = fac.solve(MH[:, None] * P)
+    W = W.reshape(mesh.n_vertices, -1)
+    W, n_dead = normalize_rows(W, np.argmax(P, axis=1))
+    timings = st.finish()
+    info = {"vertices": mesh.n_vertices, "bones": skeleton.n_bones, "rows_without_heat": n_dead}
+    return SkinningResult(W=W, method="heat", unreached_vertices=n_unreached, warnings=warnings, timings=timings, info=info)
