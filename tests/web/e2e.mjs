@@ -70,7 +70,7 @@ const apiModel = () => H(async () => {
 // wait for the page to finish one more operation; returns its timing (throws the page's error)
 async function waitOp(before) {
   await page.waitForFunction((b) => !window.rigkit.busy && window.rigkit.ops === 0
-    && (window.rigkit.timings.length > b.t || window.rigkit.errors.length > b.e), before, { timeout: 60000 });
+    && (window.rigkit.timings.length > b.t || window.rigkit.errors.length > b.e), before, { timeout: 20000 });
   const r = await H(() => ({ t: window.rigkit.timings.at(-1), e: window.rigkit.errors.at(-1), nt: window.rigkit.timings.length, ne: window.rigkit.errors.length }));
   if (r.ne > before.e) throw new Error(`page reported: ${r.e}`);
   return r.t;
@@ -211,7 +211,6 @@ await step('merge', async () => {
 
 await step('cut', async () => {
   await click('button[data-mode=cut]');
-  await H(() => window.rigkit.setPose(null)); // cut the rest pose as shown
   const before = await mark();
   const [ox, oy] = await origin();
   const x = W * 0.42 - 150;

@@ -82,7 +82,7 @@ scene.add(grid);
 // Orthographic camera: a stroke's pixels map linearly onto the plane through
 // the orbit target facing the camera, at `scale` pixels per model unit.
 const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, -1e4, 1e4);
-camera.position.set(0, 0, 1000);
+camera.position.set(0, 0, 5);
 const controls = new OrbitControls(camera, canvas);
 controls.enableDamping = false;
 controls.target.set(0, 0, 0);
@@ -95,13 +95,13 @@ function resize() {
   renderer.setSize(size.w, size.h, false);
   overlay.width = size.w;
   overlay.height = size.h;
-  // one model unit = one pixel of the canvas as it was first laid out (the
-  // library's front view works in canvas pixels); later resizes keep the scale
+  // as in the library: the canvas spans [-1, 1] world units along its longer
+  // side (as first laid out; later resizes keep the scale)
   if (!resize.done) {
-    baseScale = 1;
+    baseScale = Math.max(size.w, size.h) / 2;
     resize.done = true;
-    grid.scale.setScalar(Math.max(size.w, size.h));
-    grid.position.y = -size.h / 2;
+    grid.scale.setScalar(2);
+    grid.position.y = -size.h / 2 / baseScale;
   }
   const s = baseScale;
   camera.left = -size.w / 2 / s; camera.right = size.w / 2 / s;
@@ -124,10 +124,10 @@ controls.addEventListener('change', requestRender);
 
 function currentView() {
   camera.updateMatrixWorld();
-  const up = new THREE.Vector3(0, 1, 0).applyQuaternion(camera.quaternion);
-  const r3 = (v) => [v.x, v.y, v.z].map((x) => Math.round(x * 1e6) / 1e6);
-  return { canvas: [size.w, size.h], eye: r3(camera.position), target: r3(controls.target), up: r3(up),
-    scale: baseScale * camera.zoom };
+  const r = (x) => Math.round(x * 1e9) / 1e9;
+  const q = camera.quaternion, t = controls.target;
+  return { canvas: [size.w, size.h], quat: [q.x, q.y, q.z, q.w].map(r), target: [t.x, t.y, t.z].map(r),
+    scale: r(baseScale * camera.zoom) };
 }
 // canvas pixel -> point on the plane through `through` facing the camera
 function pixelToWorld(px, py, through = controls.target) {
@@ -480,7 +480,7 @@ canvas.addEventListener('pointerup', async (e) => {
     snapMarker.visible = false;
     requestRender();
     if (dm.snap) {
-      const req = { op: 'merge', part: dm.part, target: dm.snap.target, offset: [dm.snapOffset.x, dm.snapOffset.y, dm.snapOffset.z], snap: { joint: dm.snap.joint } };
+      const req = { op: 'merge', part: dm.part, target: dm.snap.target, offset: [dm.snapOffset.x, dm.snapOffset.y, dm.snapOffset.z], snap: { joint: dm.snap.from, target_joint: dm.snap.joint }, view: currentView() };
       await runOp(req, 'Merging', performance.now());
     } else setStatus('merge: release the part over another part (no snap target)', true);
   }
@@ -676,6 +676,9 @@ Object.assign(hooks, {
     }
     return Array.from(out);
   },
+  partJoints,
+  selectedBone: () => M.selectedBone,
+  snapPreview: () => (dragMerge && dragMerge.snap ? { visible: snapMarker.visible, joint: dragMerge.snap.joint, target: dragMerge.snap.target } : null),
   selectBone(b) { M.selectedBone = b; updateHeatmap(); updateUi(); requestRender(); },
 });
 

@@ -130,7 +130,8 @@ class HermitianFactor:
 
     Solves with CHOLMOD's complex mode when available, SuperLU otherwise. With
     ``order`` (a permutation) the matrix is factorised in that order, which
-    skips CHOLMOD's own ordering step (the caller knows the block structure).
+    skips CHOLMOD's own ordering step (the caller knows the block structure);
+    ``order="natural"`` factorises ``A`` as given (already ordered).
     """
 
     def __init__(self, A: sp.spmatrix, order=None, what: str = "system"):
@@ -141,23 +142,25 @@ class HermitianFactor:
             raise SingularSystemError(f"{what} matrix has non-finite entries")
         self.what = what
         self.shape = A.shape
-        self.order = None if order is None else np.asarray(order, dtype=np.int64)
+        natural = isinstance(order, str) and order == "natural"
+        self.order = None if (order is None or natural) else np.asarray(order, dtype=np.int64)
         if self.order is not None:
             A = A[self.order][:, self.order].tocsc()
+        given = natural or self.order is not None
         self.dtype = np.complex128 if np.iscomplexobj(A.data) else np.float64
         if HAVE_CHOLMOD:
             from sksparse.cholmod import analyze
 
             self.backend = "cholmod"
             try:
-                sym = analyze(A, ordering_method="natural" if self.order is not None else "default")
+                sym = analyze(A, ordering_method="natural" if given else "default")
                 self._f = sym.cholesky(A)
             except CholmodNotPositiveDefiniteError as exc:
                 raise SingularSystemError(f"{what} matrix is not positive definite ({exc})") from None
         else:
             self.backend = "superlu"
             try:
-                self._f = spla.splu(A, permc_spec="NATURAL" if self.order is not None else "MMD_AT_PLUS_A")
+                self._f = spla.splu(A, permc_spec="NATURAL" if given else "MMD_AT_PLUS_A")
             except RuntimeError as exc:
                 raise SingularSystemError(f"{what} matrix is singular ({exc})") from None
 

@@ -58,7 +58,7 @@ class FaceParams:
     """
 
     iterations: int = 3
-    beta: float = 0.5
+    beta: float = 0.05
     kappa: float = 0.1
     theta: float = 2.0
     sparseness: float = 1e-3
@@ -67,7 +67,7 @@ class FaceParams:
     rigid_threshold: float = 0.02
     split_asymmetric: bool = False
     split_width: float = 0.05
-    chunk: int = 2048
+    chunk: int = 512
     weight_solver: str = "clarabel"
 
     def __post_init__(self):

@@ -26,7 +26,7 @@ def prior_weights(Dstar, kappa: float, theta: float) -> np.ndarray:
 
 
 def refine_gradients(weights, G, Dstar, beta: float = 0.5, kappa: float = 0.1, theta: float = 2.0,
-                     free=None, chunk: int = 2048) -> np.ndarray:
+                     free=None, chunk: int = 512) -> np.ndarray:
     """Per-triangle optimal blendshape gradients given scan weights.
 
     Parameters

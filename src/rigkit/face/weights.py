@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
+from scipy.optimize import minimize
 
 from rigkit.core.errors import InputError
 
@@ -110,9 +113,25 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
     Psp = sp.csc_matrix(P) if P.ndim == 2 else None
     for j in range(s):
         Pj = Psp if Psp is not None else sp.csc_matrix(P[j])
-        u = solve_qp(Pj, q[j], lb=lb, ub=ub, solver="clarabel",
-                     tol_gap_abs=1e-12, tol_gap_rel=1e-12, tol_feas=1e-12)
+        u = None
+        for tol in (1e-10, None):  # tight first; clarabel's defaults if that stalls
+            opts = {} if tol is None else dict(tol_gap_abs=tol, tol_gap_rel=tol, tol_feas=tol)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                u = solve_qp(Pj, q[j], lb=lb, ub=ub, solver="clarabel", **opts)
+            if u is not None and np.isfinite(u).all():
+                break
         if u is None or not np.isfinite(u).all():
-            raise InputError(f"weight QP failed for scan {j}")
+            u = _bounded_quadratic(P if P.ndim == 2 else P[j], q[j], lb, ub)
         W[j] = u / d
     return np.clip(W, lower, upper)
+
+
+def _bounded_quadratic(P, q, lb, ub) -> np.ndarray:
+    """Fallback for a convex box-constrained QP the interior-point solver did not finish: L-BFGS-B."""
+    res = minimize(lambda u: (0.5 * u @ P @ u + q @ u, P @ u + q), np.clip(np.zeros(len(q)), lb, ub),
+                   jac=True, method="L-BFGS-B", bounds=list(zip(lb, ub)),
+                   options=dict(maxiter=10000, ftol=1e-15, gtol=1e-12))
+    if not np.isfinite(res.x).all():
+        raise InputError("weight QP failed (non-finite solution)")
+    return res.x

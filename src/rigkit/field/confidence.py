@@ -41,11 +41,17 @@ def project_bones(frames: FaceFrames, skeleton: Skeleton) -> tuple[np.ndarray, n
         Perpendicularity ``1 - |b^ . n_f|`` in [0, 1].
     """
     D = bone_directions(skeleton)
-    z = frames.B1 @ D.T + 1j * (frames.B2 @ D.T)  # in-plane component
-    dn = np.abs(frames.N @ D.T)
-    r = np.abs(z)
-    ok = r > 1e-12
-    v = np.divide(z, r, out=np.zeros_like(z), where=ok)
+    def dots(X):  # (m, 3) x (b, 3) -> (m, b) without a BLAS call (inner size 3)
+        return X[:, 0:1] * D[:, 0] + X[:, 1:2] * D[:, 1] + X[:, 2:3] * D[:, 2]
+
+    x = dots(frames.B1)  # in-plane components
+    y = dots(frames.B2)
+    dn = np.abs(dots(frames.N))
+    r = np.hypot(x, y)
+    inv = np.divide(1.0, r, out=np.zeros_like(r), where=r > 1e-12)
+    v = np.empty(x.shape, np.complex128)
+    v.real = x * inv
+    v.imag = y * inv
     return v, np.clip(1.0 - dn, 0.0, 1.0)
 
 

@@ -99,6 +99,8 @@ class EdgeTopology:
         boundary vertices (geodesic curvature), 0 at unused vertices.
     used_vertex : (n,) bool array
         Vertices referenced by a face.
+    euler_characteristic : int
+        ``V - E + F`` over the used vertices.
     """
 
     EV: np.ndarray
@@ -107,6 +109,11 @@ class EdgeTopology:
     n_boundary_edges: int
     angle_defect: np.ndarray
     used_vertex: np.ndarray
+    euler_characteristic: int
+
+    @property
+    def is_closed(self) -> bool:
+        return self.n_boundary_edges == 0
 
 
 def corner_angles(V: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -138,24 +145,30 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     """
     F = mesh.F
     n, m = mesh.n_vertices, mesh.n_faces
-    nm = mesh.nonmanifold_edges
-    if len(nm):
-        raise InputError(
-            f"{what} needs an edge-manifold mesh; {len(nm)} edges have more than two faces "
-            f"(first: vertices {nm[0][0]}-{nm[0][1]})",
-            mesh.source,
-        )
-    if not mesh._consistently_oriented:
-        raise InputError(f"{what} needs consistently oriented faces; some edges are used twice in the same direction",
-                         mesh.source)
     a = F.reshape(-1)  # half-edge k of face f starts at F[f, k]
     b = F[:, [1, 2, 0]].reshape(-1)
     face = np.repeat(np.arange(m), 3)
     key = a * n + b
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    dup = np.flatnonzero(sk[1:] == sk[:-1])
+    if len(dup):
+        # a directed half-edge used twice: either an edge with > 2 faces or flipped faces
+        ea, eb = divmod(int(sk[dup[0]]), n)
+        und = np.sort(np.stack([a, b], 1), axis=1)
+        ukey = und[:, 0] * n + und[:, 1]
+        _, cnt = np.unique(ukey, return_counts=True)
+        if (cnt > 2).any():
+            raise InputError(
+                f"{what} needs an edge-manifold mesh; {int((cnt > 2).sum())} edges have more than two faces",
+                mesh.source,
+            )
+        raise InputError(
+            f"{what} needs consistently oriented faces; edge {ea}-{eb} is used twice in the same direction",
+            mesh.source,
+        )
     twin_key = b * n + a
-    order = np.argsort(key)
-    pos = np.searchsorted(key[order], twin_key)
-    pos = np.minimum(pos, len(key) - 1)
+    pos = np.minimum(np.searchsorted(sk, twin_key), len(key) - 1)
     twin = order[pos]
     has_twin = key[twin] == twin_key
     sel = has_twin & (a < b)
@@ -170,8 +183,10 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     angsum = np.bincount(F.ravel(), weights=corner_angles(mesh.V, F).ravel(), minlength=n)
     defect = np.where(boundary_vertex, np.pi, 2.0 * np.pi) - angsum
     defect[~used] = 0.0
+    n_edges = len(EV) + int(bnd.sum())
+    euler = int(used.sum()) - n_edges + m
     return EdgeTopology(EV=EV, EF=EF, boundary_vertex=boundary_vertex, n_boundary_edges=int(bnd.sum()),
-                        angle_defect=defect, used_vertex=used)
+                        angle_defect=defect, used_vertex=used, euler_characteristic=euler)
 
 
 def edge_vectors_in_frames(V: np.ndarray, frames: FaceFrames, topo: EdgeTopology) -> tuple[np.ndarray, np.ndarray]:

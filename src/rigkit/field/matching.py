@@ -33,11 +33,6 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def _arg_ratio(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``arg(a / b)`` without dividing (0 where either is zero)."""
-    return np.angle(a * np.conj(b))
-
-
 def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Principal matching and effort on every interior edge.
 
@@ -58,11 +53,14 @@ def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.nda
         The principal effort, summed over the ``N`` vectors.
     """
     N = Z.shape[1]
-    T = eg * np.conj(ef)  # = eg / ef for unit numbers
-    Zt = Z[EF[:, 0]] * T[:, None]  # (e, N)
-    Zg = Z[EF[:, 1]]
+    th = np.angle(Z)  # (m, N)
+    t = np.angle(eg) - np.angle(ef)  # transport angle of every edge
+    thf = th[EF[:, 0]] + t[:, None]  # transported angles of f's vectors
+    thg = th[EF[:, 1]]
     shift = (np.arange(N)[:, None] + np.arange(N)[None, :]) % N  # [m, i] -> i + m
-    eff = _arg_ratio(Zg[:, shift], Zt[:, None, :]).sum(axis=2)  # (e, N) effort of each matching
+    d = thg[:, shift] - thf[:, None, :]  # (e, N matchings, N vectors)
+    d -= (2.0 * np.pi) * np.round(d / (2.0 * np.pi))  # wrap to [-pi, pi]
+    eff = d.sum(axis=2)
     matching = np.argmin(np.abs(eff), axis=1)
     effort = np.take_along_axis(eff, matching[:, None], axis=1)[:, 0]
     return matching.astype(np.int64), effort

@@ -114,7 +114,7 @@ class FieldResult:
             "energy_total": e["total"],
             "singularities": self.sings.count,
             "singularity_index_sum": self.sings.index_sum,
-            "euler_characteristic": self.mesh.euler_characteristic if self.mesh.is_closed else None,
+            "euler_characteristic": self.topology.euler_characteristic,
             "time_field_s": self.time_field_s,
             "time_weights_s": self.time_weights_s,
             "weights": self.weights_source,
@@ -130,6 +130,32 @@ class FieldResult:
             "unit_cube_scale": self.scale,
             "timings_s": self.timings,
         }
+
+
+def winding_numbers(V: np.ndarray, F: np.ndarray, Q: np.ndarray) -> np.ndarray:
+    """Generalised winding number of a few points ``Q`` (k, 3), vectorised over faces.
+
+    libigl's fast winding number (Barill et al. 2018) where available, else exact
+    Van Oosterom-Strackee solid angles summed over all faces.
+    """
+    try:
+        import igl
+
+        return np.asarray(igl.fast_winding_number(np.ascontiguousarray(V), np.ascontiguousarray(F, dtype=np.int64),
+                                                  np.ascontiguousarray(Q, dtype=np.float64))).ravel()
+    except (ImportError, AttributeError, TypeError):  # pragma: no cover - libigl is a dependency
+        pass
+    out = np.empty(len(Q))
+    for k, q in enumerate(np.asarray(Q, dtype=np.float64)):
+        A = V[F[:, 0]] - q
+        B = V[F[:, 1]] - q
+        C = V[F[:, 2]] - q
+        la, lb, lc = (np.sqrt(np.einsum("ij,ij->i", X, X)) for X in (A, B, C))
+        det = np.einsum("ij,ij->i", A, np.cross(B, C))
+        den = (la * lb * lc + np.einsum("ij,ij->i", A, B) * lc + np.einsum("ij,ij->i", B, C) * la
+               + np.einsum("ij,ij->i", C, A) * lb)
+        out[k] = np.sum(np.arctan2(det, den)) / (2.0 * np.pi)
+    return out
 
 
 def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
@@ -178,11 +204,9 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     tm["topology"] = time.perf_counter() - t0
 
     t = time.perf_counter()
-    if mesh.is_closed:
-        from rigkit.core.operators import winding_number
-
+    if topo.is_closed:
         mid = 0.5 * (Cs[skeleton.BE[:, 0]] + Cs[skeleton.BE[:, 1]])
-        inside = winding_number(Vs, mesh.F, mid) > INSIDE_WINDING
+        inside = winding_numbers(Vs, mesh.F, mid) > INSIDE_WINDING
         if not inside.any():
             raise InputError(
                 f"no bone of the rig lies inside the mesh (winding number at every bone midpoint <= {INSIDE_WINDING}); "
@@ -218,8 +242,10 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     E["total"] = (params.lambda_align * E["alignment"] + params.lambda_smooth * E["smoothness"]
                   + params.lambda_orth * E["orthogonality"])
     raw = frames.to_3d(Z)
-    scale_x = np.abs(np.concatenate([X0, X2]))
-    undetermined = int(np.count_nonzero(np.maximum(np.abs(X0), np.abs(X2)) <= 1e-6 * max(scale_x.max(), 1e-300)))
+    # faces nothing but the regulariser constrains (only without smoothness): zero PolyVector
+    undetermined = 0
+    if info.mode == "linear" and params.lambda_smooth == 0:
+        undetermined = int(np.count_nonzero(kappa.max(axis=1) <= 0)) if params.lambda_align > 0 else mesh.n_faces
     tm["energies_output"] = time.perf_counter() - t
     for name, arr in (("X0", X0), ("X2", X2), ("raw", raw)):
         if not np.isfinite(arr).all():  # pragma: no cover - guarded by the solver

@@ -67,12 +67,15 @@ Solve
 -----
 The objective :math:`\lambda_a E_a + \lambda_s E_s + \lambda_o E_o` is the
 Hermitian quadratic form :math:`x^{\mathsf H} H x - 2\,\mathrm{Re}(x^{\mathsf H} g) + \mathrm{const}`;
-its minimiser solves :math:`H x = g`. ``H`` is assembled in one shot (COO) and
-solved as the real symmetric system of twice the size,
-:math:`\begin{pmatrix}H_r & -H_i\\ H_i & H_r\end{pmatrix}
-\begin{pmatrix}x_r\\ x_i\end{pmatrix} = \begin{pmatrix}g_r\\ g_i\end{pmatrix}`,
-with CHOLMOD (:func:`rigkit.core.solvers.factorize`); on this machine that was
-faster than CHOLMOD's complex mode (see ``bench/field_table.py``).
+its minimiser solves :math:`H x = g`. ``H`` (``2F x 2F``, ``X0_f, X2_f``
+interleaved per face, faces in an AMD order of the face adjacency graph) is
+assembled in one shot (COO) and factorised by CHOLMOD in complex Hermitian
+mode (:func:`rigkit.core.solvers.factorize_hermitian`). Measured on the full
+armadillo (86k faces) on the 2-core machine: the real symmetric form of twice
+the size, :math:`\begin{pmatrix}H_r & -H_i\\ H_i & H_r\end{pmatrix}`, took
+2.7-5.7 s to factorise, the complex form 0.8-1.7 s; ordering the face graph
+and expanding it to the 2x2 blocks beats CHOLMOD's own ordering of the whole
+matrix (0.08 s instead of 0.4-2 s).
 
 Regulariser. ``H`` can be singular: a face whose bones all have zero
 confidence and ``lambda_smooth = 0`` leaves ``X0`` free; a single bone per
@@ -105,7 +108,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
-from rigkit.core.solvers import factorize
+from rigkit.core.solvers import factorize_hermitian, fill_reducing_order
 
 #: relative Tikhonov weight added to every face (see the module docstring)
 REGULARISER = 1e-9
@@ -227,18 +230,6 @@ def energies(X0, X2, *, area, v, kappa, EF, ef, eg, diam) -> dict:
     return {"alignment": Ea, "smoothness": Es, "orthogonality": Eo}
 
 
-def _real_form(H: sp.spmatrix) -> sp.csc_matrix:
-    """``[[Re H, -Im H], [Im H, Re H]]`` assembled in one shot."""
-    H = H.tocoo()
-    n = H.shape[0]
-    r, c, hr, hi = H.row, H.col, H.data.real, H.data.imag
-    rows = np.concatenate([r, r, r + n, r + n])
-    cols = np.concatenate([c, c + n, c, c + n])
-    vals = np.concatenate([hr, -hi, hi, hr])
-    keep = vals != 0
-    return sp.csc_matrix((vals[keep], (rows[keep], cols[keep])), shape=(2 * n, 2 * n))
-
-
 @dataclass
 class SolveInfo:
     mode: str  # "linear" or "eigen"
@@ -291,53 +282,66 @@ def solve_polyvector(params: FieldParams, *, area, v, kappa, EF, ef, eg) -> tupl
         return X0, np.zeros(m, np.complex128), SolveInfo("eigen", False, tau, mu)
 
     k0, k02, g0, g2 = alignment_terms(v, kappa)
-    idx = np.arange(m)
-    # diagonal blocks, alignment coupling and the regulariser in one COO
-    rows = [idx, idx + m, idx, idx + m]
-    cols = [idx, idx + m, idx + m, idx]
-    vals = [la * k0 + tau * area, la * k0 + lo * area + tau * area, la * k02, la * np.conj(k02)]
-    H = sp.csr_matrix((np.concatenate(vals).astype(np.complex128), (np.concatenate(rows), np.concatenate(cols))),
-                      shape=(2 * m, 2 * m))
+    pos = face_positions(m, EF)
+    i0, i2 = 2 * pos, 2 * pos + 1  # X0_f, X2_f interleaved, faces in fill-reducing order
+    rows = [i0, i2, i0, i2]
+    cols = [i0, i2, i2, i0]
+    vals = [la * k0 + tau * area, la * k0 + (lo + tau) * area, la * k02, la * np.conj(k02)]
     if ls > 0 and len(EF):
         f, g = EF[:, 0], EF[:, 1]
-        off0 = -ls * diam * (ef ** 4) * np.conj(eg ** 4)
-        off2 = -ls * diam * (ef ** 2) * np.conj(eg ** 2)
         dd = ls * diam
-        rows = np.concatenate([f, g, f, g, f + m, g + m, f + m, g + m])
-        cols = np.concatenate([f, g, g, f, f + m, g + m, g + m, f + m])
-        vals = np.concatenate([dd, dd, off0, np.conj(off0), dd, dd, off2, np.conj(off2)])
-        H = H + sp.csr_matrix((vals, (rows, cols)), shape=(2 * m, 2 * m))
-    gvec = np.concatenate([la * g0, la * g2])
-    A = _real_form(H)
-    rhs = np.concatenate([gvec.real, gvec.imag])
-    x = factorize(A, what="PolyVector").solve(rhs)
-    z = x[: 2 * m] + 1j * x[2 * m:]
-    return z[:m], z[m:], SolveInfo("linear", True, tau)
+        for d, idx in ((4, i0), (2, i2)):
+            off = -dd * (ef ** d) * np.conj(eg ** d)
+            rows += [idx[f], idx[g], idx[f], idx[g]]
+            cols += [idx[f], idx[g], idx[g], idx[f]]
+            vals += [dd, dd, off, np.conj(off)]
+    H = sp.csc_matrix((np.concatenate(vals).astype(np.complex128), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(2 * m, 2 * m))
+    rhs = np.empty(2 * m, np.complex128)
+    rhs[i0] = la * g0
+    rhs[i2] = la * g2
+    z = factorize_hermitian(H, order="natural", what="PolyVector").solve(rhs)
+    return z[i0], z[i2], SolveInfo("linear", True, tau)
+
+
+def face_positions(m: int, EF: np.ndarray) -> np.ndarray:
+    """Position of every face in a fill-reducing order of the face adjacency graph."""
+    if len(EF) == 0:
+        return np.arange(m)
+    G = sp.csc_matrix((np.ones(len(EF)), (EF[:, 0], EF[:, 1])), shape=(m, m))
+    order = fill_reducing_order(G)
+    pos = np.empty(m, np.int64)
+    pos[order] = np.arange(m)
+    return pos
 
 
 def _smoothest_x0(m, EF, ef, eg, diam, area, ls):
     """Smallest generalised eigenvector of the degree-4 smoothness block (shift-invert Lanczos)."""
     import scipy.sparse.linalg as spla
 
-    L = _real_form(smoothness_matrix(m, EF, ef, eg, diam, 4))
-    M = sp.diags(np.concatenate([area, area]))
+    pos = face_positions(m, EF)
+    order = np.argsort(pos)
+    L = smoothness_matrix(m, EF, ef, eg, diam, 4)
+    L = L[order][:, order].tocsc()
+    a = area[order]
+    M = sp.diags(a).tocsc()
     # shift so that L + s M is positive definite even when L has a null space
-    scale = float(L.diagonal().sum() / M.diagonal().sum()) if L.nnz else 1.0
+    scale = float(L.diagonal().real.sum() / a.sum()) if L.nnz else 1.0
     shift = 1e-6 * max(scale, 1e-12)
-    fac = factorize((L + shift * M).tocsc(), what="PolyVector smoothness")
-    op = spla.LinearOperator(L.shape, matvec=fac.solve, dtype=np.float64)
-    v0 = np.concatenate([np.ones(m), np.zeros(m)])
+    fac = factorize_hermitian((L + shift * M).tocsc(), order="natural", what="PolyVector smoothness")
+    op = spla.LinearOperator(L.shape, matvec=fac.solve, dtype=np.complex128)
+    v0 = np.ones(m, np.complex128)
     try:
         w, Y = spla.eigsh(L, k=1, M=M, sigma=-shift, which="LM", OPinv=op, v0=v0, tol=1e-10, maxiter=2000)
     except spla.ArpackNoConvergence:  # pragma: no cover - Lanczos on a shifted SPD pencil converges
         raise InputError("the smoothest-field eigen-solve did not converge") from None
-    y = Y[:, 0]
-    z = y[:m] + 1j * y[m:]
+    z = np.empty(m, np.complex128)
+    z[order] = Y[:, 0]
     nrm = np.sqrt(np.sum(area * np.abs(z) ** 2) / np.sum(area))
     z = z / nrm
     # fix the arbitrary global phase deterministically: make the area-weighted mean real positive
     s = np.sum(area * z)
-    if abs(s) > 1e-12:
+    if abs(s) > 1e-12 * np.sum(area):
         z = z * (abs(s) / s)
     return z, float(w[0]) * ls
 

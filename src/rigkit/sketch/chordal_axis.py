@@ -69,7 +69,7 @@ def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> Chor
         Simple counter-clockwise outline (resampled).
     iterations, rate : int, float
         Laplacian smoothing of node positions and radii along the axis
-        (RigMesh's defaults: 10 iterations, rate 0.5). Leaves stay fixed; a
+        (RigMesh
         node that would leave the polygon keeps its previous position.
 
     Returns
@@ -132,7 +132,7 @@ def _smooth_axis(P, X, R, E, iterations, rate):
         return X, R
     A = sp.coo_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])), shape=(k, k)).tocsr()
     deg = np.asarray(A.sum(axis=1)).ravel()
-    movable = deg >= 2
+    movable = deg >= 1  # leaves too: the tips of round caps settle onto the axis
     Dinv = sp.diags(np.where(deg > 0, 1.0 / np.maximum(deg, 1), 0.0))
     Avg = Dinv @ A
     X = X.copy()

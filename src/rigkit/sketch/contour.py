@@ -177,13 +177,14 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
         )
     area = signed_area(P)
     ext = float(np.linalg.norm(P.max(0) - P.min(0)))
-    if abs(area) < 1e-3 * ext * ext:
+    crossing = len(segments_cross(P)) > 0 if len(P) < 3000 else False
+    if abs(area) < 1e-3 * ext * ext and not crossing:
         raise InputError("stroke encloses no area (it is a line or a scribble)", source)
     if area < 0:
         P = P[::-1]
     repaired = ""
     Q = resample_closed(P, spacing)
-    bad = len(segments_cross(Q)) > 0 or len(segments_cross(P)) > 0 if len(P) < 3000 else len(segments_cross(Q)) > 0
+    bad = crossing or len(segments_cross(Q)) > 0
     if bad or _min_nonadjacent_gap(Q) < 0.25 * spacing:
         regions = _cross_section_regions(P, 0.5 * spacing)
         if not regions:
@@ -268,3 +269,24 @@ def fit_to_canvas(P: np.ndarray, canvas=(800, 600), margin: float = 0.15, flip_y
     if flip_y:
         Q[:, 1] = -Q[:, 1]
     return Q + np.array([w / 2, h / 2])
+
+
+def stroke_from_loops(loops, source="outline") -> np.ndarray:
+    """The single loop of an outline, or :class:`InputError` if it has holes or several loops.
+
+    Parts are genus-0 solids: an outline with a hole (a loop inside another,
+    like the letter A) cannot be inflated into one.
+    """
+    if len(loops) == 0:
+        raise InputError("outline has no closed loop", source)
+    if len(loops) > 1:
+        from rigkit.sketch.chordal_axis import points_in_polygon
+
+        outer = max(loops, key=lambda L: abs(signed_area(L)))
+        inside = sum(bool(points_in_polygon(L[:1], outer)[0]) for L in loops if L is not outer)
+        what = f"{inside} hole(s) inside its outer loop" if inside else "several separate loops"
+        raise InputError(
+            f"outline has {len(loops)} closed loops ({what}); a sketched part must be one outline without holes",
+            source,
+        )
+    return loops[0]

@@ -33,7 +33,7 @@ def silhouette_iou(V, F, outline, R=None) -> float:
 
     R = np.eye(3) if R is None else np.asarray(R)
     Vc = np.asarray(V) @ R  # camera coordinates
-    man = m3d.Manifold(m3d.Mesh(vert_properties=np.ascontiguousarray(Vc, dtype=np.float32), tri_verts=np.ascontiguousarray(F, dtype=np.uint32)))
+    man = m3d.Manifold(m3d.Mesh(vert_properties=np.array(Vc, dtype=np.float32, order="C"), tri_verts=np.array(F, dtype=np.uint32, order="C")))
     sil = man.project()
     poly = _project(outline, R)
     from rigkit.sketch.contour import signed_area

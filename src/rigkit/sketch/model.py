@@ -60,8 +60,9 @@ class SketchParams:
         with exact re-projection), which gives near-isotropic triangles in a
         few milliseconds; ``"botsch"``: in addition run ``remesh_botsch``
         (slower: about 0.2 s for 5k faces).
-    prune, dp, contract : float
-        Skeleton simplification thresholds (multiples of the local radius).
+    prune, spur, dp, contract : float
+        Skeleton simplification thresholds (multiples of the local radius,
+        see :mod:`rigkit.sketch.skeletonize`).
     """
 
     isodistance: float = 10.0
@@ -71,7 +72,8 @@ class SketchParams:
     remesh_iterations: int = 3
     remesh_length: float = 10.0
     remesher: str = "profile"
-    prune: float = 1.5
+    prune: float = 1.1
+    spur: float = 2.0
     dp: float = 0.5
     contract: float = 1.0
 
@@ -228,7 +230,7 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
     )
     V, F = inflate(axis, spacing * params.remesh_length / params.isodistance, ip, scale=k)
     t3 = time.perf_counter()
-    C2, BE = skeleton_from_axis(axis, SkeletonParams(params.prune, params.dp, params.contract))
+    C2, BE = skeleton_from_axis(axis, SkeletonParams(params.prune, params.spur, params.dp, params.contract))
     S = canvas.S
     V = (V / S) @ R.T
     C = np.column_stack([C2 / S, np.zeros(len(C2))]) @ R.T
@@ -240,6 +242,12 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
     skel = Skeleton(C, BE)
     t4 = time.perf_counter()
     W = _weights(mesh.V, mesh.F, skel.C, skel.BE)
+    if (np.bincount(np.argmax(W, axis=1), minlength=skel.n_bones) < 3).any():
+        from rigkit.sketch.skeleton_edit import drop_idle_bones
+        from rigkit.sketch.skeletonize import orient_from_centre
+
+        C2, BE2, W = drop_idle_bones(mesh.V, mesh.F, skel.C, skel.BE, W, weights=_weights)
+        skel = Skeleton(C2, BE2)
     t5 = time.perf_counter()
     t.update(outline=t1 - t0, chordal_axis=t2 - t1, inflate=t3 - t2, skeleton=t4 - t3, weights=t5 - t4)
     raw = np.column_stack([outline.raw / S, np.zeros(len(outline.raw))]) @ R.T

@@ -4,9 +4,12 @@ The chordal axis of a simple polygon is a tree (the dual graph of a polygon
 triangulation is one). It is simplified in three steps, all measured against
 the local radius ``R`` (half the chord length):
 
-1. **prune**: leaf branches shorter than ``prune`` times the radius where they
-   join the rest are removed (bumps of the outline), repeated until stable
-   (breadth-first over the branches);
+1. **prune**: a leaf branch is removed when the inscribed circle at its tip
+   lies inside the circle of another axis node (grown by ``prune``): it adds
+   no protrusion (bumps of the outline, and the spurious branches of round
+   ends), or when it is a spur (its length plus its tip radius is below
+   ``spur`` times the radius where it starts: square corners); repeated,
+   leaves first, until stable;
 2. **cylindrical Douglas-Peucker**: along each branch, interior nodes are
    dropped while the branch stays within ``dp`` times the local radius of the
    straight bone replacing it;
@@ -29,7 +32,8 @@ from rigkit.sketch.chordal_axis import ChordalAxis, distance_to_polygon, points_
 class SkeletonParams:
     """Simplification thresholds, as multiples of the local radius."""
 
-    prune: float = 1.5
+    prune: float = 1.1
+    spur: float = 2.0
     dp: float = 0.5
     contract: float = 1.0
 
@@ -108,47 +112,61 @@ def skeleton_from_axis(axis: ChordalAxis, params: SkeletonParams = SkeletonParam
     n = len(X)
     adj = _adjacency(n, axis.E.tolist())
     alive = set(range(n))
-    # 1. prune short leaf branches
+    # 1. prune leaf branches whose tip circle lies inside another node's circle
     changed = True
     while changed and len(alive) > 2:
         changed = False
         chains = _chains(adj, alive)
-        leafch = [c for c in chains if (len(adj[c[0]]) == 1) != (len(adj[c[-1]]) == 1)]
+        leafch = []
+        for c in chains:
+            la, lb = len(adj[c[0]]) == 1, len(adj[c[-1]]) == 1
+            if la != lb:
+                leafch.append(c[::-1] if la else c)
+        if not leafch:
+            break
+        idx = np.fromiter(alive, dtype=np.int64)
         cand = []
         for c in leafch:
-            if len(adj[c[0]]) == 1:
-                c = c[::-1]
-            base = c[0]
-            L = _length(X, c) + R[c[-1]]
-            if L < params.prune * R[base]:
-                cand.append((L, c))
+            tip = c[-1]
+            inchain = np.isin(idx, c[1:])
+            others = idx[~inchain]
+            if len(others) == 0:
+                continue
+            cover = np.linalg.norm(X[others] - X[tip], axis=1) + R[tip] - params.prune * R[others]
+            spur = _length(X, c) + R[tip] < params.spur * R[c[0]]
+            if cover.min() < 0 or spur:
+                cand.append((_length(X, c), c))
         cand.sort(key=lambda t: t[0])
-        removed_at = set()
+        pruned_at: dict = {}
         for L, c in cand:
             base = c[0]
-            if base in removed_at or len(adj[base]) < 3:
-                continue  # one branch per junction per round keeps the junction meaningful
+            k = pruned_at.get(base, 0)
+            if len(adj[base]) - 1 < 1 or len(adj[base]) < 2:
+                continue  # the base keeps at least one other branch
             for v in c[1:]:
                 for w in list(adj[v]):
                     adj[w].discard(v)
                 adj[v].clear()
                 alive.discard(v)
-            removed_at.add(base)
+            pruned_at[base] = k + 1
             changed = True
     # 2. cylindrical Douglas-Peucker along chains
     alive_list = sorted(alive)
     if len(alive_list) == 1:
         return _single_bone(axis, alive_list[0])
     chains = _chains(adj, alive)
-    nodes = set()
     bones = []
+    brad = {}  # bone -> largest radius along the piece of axis it replaces
     for c in chains:
         keep = _dp(X, R, c, params.dp)
         kept = [c[k] for k in keep]
-        nodes.update(kept)
-        bones.extend(zip(kept[:-1], kept[1:]))
+        for k0, k1 in zip(keep[:-1], keep[1:]):
+            e = (c[k0], c[k1])
+            bones.append(e)
+            brad[frozenset(e)] = float(R[c[k0 : k1 + 1]].max())
     # 3. contract short bones
     bones = [tuple(b) for b in bones]
+    blocked = set()
     while True:
         deg = {}
         for a, b in bones:
@@ -157,8 +175,8 @@ def skeleton_from_axis(axis: ChordalAxis, params: SkeletonParams = SkeletonParam
         best = None
         for k, (a, b) in enumerate(bones):
             L = float(np.linalg.norm(X[a] - X[b]))
-            r = max(R[a], R[b])
-            if L < params.contract * r and len(bones) > 1:
+            r = brad.get(frozenset((a, b)), max(R[a], R[b]))
+            if L < params.contract * r and len(bones) > 1 and frozenset((a, b)) not in blocked:
                 if best is None or L < best[0]:
                     best = (L, k)
         if best is None:
@@ -168,7 +186,19 @@ def skeleton_from_axis(axis: ChordalAxis, params: SkeletonParams = SkeletonParam
             leaf, keepj = (a, b) if deg[a] == 1 else (b, a)
         else:  # internal: keep the higher-degree joint
             keepj, leaf = (a, b) if deg[a] >= deg[b] else (b, a)
-        bones = [(keepj if u == leaf else u, keepj if v == leaf else v) for (u, v) in bones if {u, v} != {a, b}]
+        rr = brad.get(frozenset((a, b)), 0.0)
+        nb = []
+        for u, v in bones:
+            if {u, v} == {a, b}:
+                continue
+            e = (keepj if u == leaf else u, keepj if v == leaf else v)
+            brad[frozenset(e)] = max(brad.get(frozenset((u, v)), 0.0), rr if leaf in (u, v) else 0.0)
+            nb.append(e)
+        changed_bones = [e for e in nb if keepj in e]
+        if changed_bones and not _inside(X, np.array(changed_bones), axis.P):
+            blocked.add(frozenset((a, b)))  # contracting would push a bone out of the outline
+            continue
+        bones = nb
     used = sorted({j for e in bones for j in e})
     remap = {j: i for i, j in enumerate(used)}
     C = X[used]
@@ -179,6 +209,12 @@ def skeleton_from_axis(axis: ChordalAxis, params: SkeletonParams = SkeletonParam
         C = C.copy()
         C[~inside] = X[used][~inside]
     return C, orient_from_centre(C, BE)
+
+
+def _inside(X, E, P, samples: int = 8) -> bool:
+    t = np.linspace(0.0, 1.0, samples)[None, :, None]
+    pts = X[E[:, 0]][:, None] + t * (X[E[:, 1]] - X[E[:, 0]])[:, None]
+    return bool(points_in_polygon(pts.reshape(-1, 2), P).all())
 
 
 def _single_bone(axis: ChordalAxis, node: int):

@@ -21,10 +21,16 @@ import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
-from rigkit.core.operators import cotmatrix, massmatrix, winding_number
+from rigkit.core.operators import cotmatrix, massmatrix
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
-from rigkit.skinning.weights import SkinningResult, check_inputs, normalize_rows, point_segment_distances
+from rigkit.skinning.weights import (
+    SkinningResult,
+    check_inputs,
+    mean_edge_length,
+    normalize_rows,
+    point_segment_distances,
+)
 
 #: Pinocchio counts every visible bone within this factor of the nearest one.
 TIE_RATIO = 1.0001
@@ -55,6 +61,20 @@ class _Stages:
         self.stop()
         self.timings["total"] = time.perf_counter() - self._t0
         return self.timings
+
+
+def _vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals (bincount, no Python loop)."""
+    FN = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    idx = F.ravel()
+    N = np.stack([np.bincount(idx, weights=np.repeat(FN[:, k], 3), minlength=len(V)) for k in range(3)], axis=1)
+    norm = np.linalg.norm(N, axis=1, keepdims=True)
+    return np.divide(N, norm, out=np.zeros_like(N), where=norm > 0)
+
+
+def _from_inside(src: np.ndarray, dst: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """Whether the segment ``src -> dst`` arrives at the surface point ``dst`` from inside."""
+    return np.einsum("ij,ij->i", dst - src, normal) > 0
 
 
 def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, ends: np.ndarray, skip: np.ndarray | float = 0.0) -> np.ndarray:
@@ -117,7 +137,10 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
     -----
     Rays are cast from the bone point towards the vertex, so the only
     crossings near the vertex (its own faces) come last and are cut off by
-    ``skip``. Candidates are tested nearest first, one batched ray cast per
+    ``skip``. A segment that crosses no face lies inside the mesh exactly
+    when it reaches the vertex from the inner side of the surface
+    (``(v - p) . n_v > 0``); bone points outside the mesh (joints outside)
+    are thereby never seen from outside. Candidates are tested nearest first, one batched ray cast per
     rank, only for vertices that have not yet found a visible bone.
     """
     import igl
@@ -126,8 +149,8 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
     n, b = V.shape[0], A.shape[0]
     D, T = point_segment_distances(V, A, B)
     if skip is None:
-        E = mesh.edges
-        skip = 0.1 * float(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1).mean())
+        skip = 0.1 * mean_edge_length(V, F)
+    N = _vertex_normals(V, F)
     tree = igl.AABB()
     tree.init(V, F)
     order = np.argsort(D, axis=1, kind="stable")
@@ -140,7 +163,7 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
             break
         cols = order[rows, k]
         src = A[cols] + T[rows, cols][:, None] * (B[cols] - A[cols])
-        ok = ~segments_blocked(V, F, tree, src, V[rows], skip)
+        ok = _from_inside(src, V[rows], N[rows]) & ~segments_blocked(V, F, tree, src, V[rows], skip)
         tested[rows, cols] = True
         visible[rows[ok], cols[ok]] = True
         found[rows[ok]] = True
@@ -152,7 +175,7 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
     ri, ci = np.nonzero(near)
     if ri.size:
         src = A[ci] + T[ri, ci][:, None] * (B[ci] - A[ci])
-        ok = ~segments_blocked(V, F, tree, src, V[ri], skip)
+        ok = _from_inside(src, V[ri], N[ri]) & ~segments_blocked(V, F, tree, src, V[ri], skip)
         visible[ri[ok], ci[ok]] = True
     attach = visible & (D <= tie_ratio * dmin[:, None])
     nearest = np.argmin(D, axis=1)
@@ -167,6 +190,7 @@ def heat_weights(
     c: float = 1.0,
     tie_ratio: float = TIE_RATIO,
     skip: float | None = None,
+    fallback: str = "diffuse",
     progress=None,
 ) -> SkinningResult:
     """Bone heat skinning weights (Pinocchio, Baran & Popovic 2007).
@@ -206,6 +230,8 @@ def heat_weights(
     clipped to [0, 1] and each row scaled to sum 1.
     """
     check_inputs(mesh, skeleton, "bone heat")
+    if fallback not in ("diffuse", "nearest"):
+        raise InputError(f"fallback must be 'diffuse' or 'nearest', got {fallback!r}", "fallback")
     if not c > 0 or not np.isfinite(c):
         raise InputError(f"heat weight c must be a positive number, got {c}", "c")
     st = _Stages(progress)
@@ -215,21 +241,10 @@ def heat_weights(
     warnings: list[str] = []
 
     st.start("visibility")
-    mids = 0.5 * (A + B)
-    if mesh.is_closed:
-        inside = winding_number(V, F, np.vstack([mids, A, B])) > 0.5
-        nb = len(mids)
-        mid_in = inside[:nb]
-        if not mid_in.any() and not inside.any():
-            raise InputError("no bone of the skeleton lies inside the mesh", skeleton.source)
-        out_j = np.unique(np.concatenate([BE[:, 0][~inside[nb : 2 * nb]], BE[:, 1][~inside[2 * nb :]]]))
-        if out_j.size:
-            warnings.append(
-                f"{out_j.size} joints lie outside the mesh (first: joint {int(out_j[0])}); "
-                "vertices only attach to bone parts they can see"
-            )
     attach, dist, unreached = visible_nearest_bones(mesh, A, B, skip=skip, tie_ratio=tie_ratio)
     n_unreached = int(unreached.sum())
+    if n_unreached == mesh.n_vertices:
+        raise InputError("no bone of the skeleton lies inside the mesh (no vertex sees a bone from inside)", skeleton.source)
     if n_unreached:
         warnings.append(f"{n_unreached} vertices see no bone; they are attached to the nearest bone")
 
@@ -238,6 +253,8 @@ def heat_weights(
     m = massmatrix(V, F).diagonal()
     floor = 1e-6 * mesh.bbox_diagonal
     H = c / np.maximum(dist, floor) ** 2
+    if fallback == "diffuse":
+        H[unreached] = 0.0
     MH = m * H
     Amat = (-L + sp.diags(MH)).tocsc()
     P = attach / attach.sum(axis=1, keepdims=True)

@@ -170,3 +170,61 @@ def compute_weights(mesh: Mesh, skeleton: Skeleton, method: str = "bbw", progres
 
         return heat_weights(mesh, skeleton, progress=progress, **params)
     raise InputError(f"unknown skinning method {method!r}; choose one of {', '.join(METHODS)}", "--method")
+
+
+def mean_edge_length(V: np.ndarray, F: np.ndarray) -> float:
+    """Mean length of the triangles' edges (interior edges counted twice)."""
+    e = np.concatenate([V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 1]], V[F[:, 0]] - V[F[:, 2]]])
+    return float(np.sqrt(np.einsum("ij,ij->i", e, e)).mean())
+
+
+def solid_angle_winding(V: np.ndarray, F: np.ndarray, Q: np.ndarray, chunk: int = 2_000_000) -> np.ndarray:
+    """Winding numbers of a few points ``Q`` w.r.t. ``(V, F)`` (Van Oosterom-Strackee solid angles).
+
+    Vectorised over triangles; meant for tens of query points (joints, bone
+    midpoints), not for millions.
+    """
+    Q = np.atleast_2d(np.asarray(Q, dtype=np.float64))
+    out = np.zeros(len(Q))
+    step = max(1, chunk // max(len(F), 1))
+    T0, T1, T2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    for s in range(0, len(Q), step):
+        q = Q[s : s + step, None, :]
+        a, b, c = T0[None] - q, T1[None] - q, T2[None] - q
+        la, lb, lc = (np.linalg.norm(x, axis=2) for x in (a, b, c))
+        det = np.einsum("kij,kij->ki", a, np.cross(b, c))
+        den = (
+            la * lb * lc
+            + np.einsum("kij,kij->ki", a, b) * lc
+            + np.einsum("kij,kij->ki", b, c) * la
+            + np.einsum("kij,kij->ki", c, a) * lb
+        )
+        out[s : s + step] = np.arctan2(det, den).sum(axis=1) / (2 * np.pi)
+    return out
+
+
+def bones_inside_check(V: np.ndarray, F: np.ndarray, skeleton: Skeleton) -> list[str]:
+    """Raise if no bone is inside the surface; return warnings for joints outside.
+
+    A bone counts as inside when its midpoint or one of its joints has winding
+    number above 1/2.
+    """
+    BE = skeleton.BE
+    used = np.unique(BE)
+    mids = 0.5 * (skeleton.C[BE[:, 0]] + skeleton.C[BE[:, 1]])
+    wn = solid_angle_winding(V, F, np.vstack([mids, skeleton.C[used]]))
+    mid_in = wn[: len(mids)] > 0.5
+    joint_in = np.zeros(skeleton.n_joints, bool)
+    joint_in[used] = wn[len(mids) :] > 0.5
+    bone_in = mid_in | joint_in[BE[:, 0]] | joint_in[BE[:, 1]]
+    if not bone_in.any():
+        raise InputError("no bone of the skeleton lies inside the mesh", skeleton.source)
+    out_j = used[~joint_in[used]]
+    warnings = []
+    if out_j.size:
+        warnings.append(
+            f"{out_j.size} joint(s) lie outside the mesh: {', '.join(str(int(j)) for j in out_j[:10])}"
+            + (" ..." if out_j.size > 10 else "")
+            + " (0-based)"
+        )
+    return warnings

@@ -82,16 +82,19 @@ def points(x, name: str = "stroke", min_n: int = 2, max_n: int = MAX_STROKE_POIN
 
 
 def view(x) -> dict | None:
-    """The camera a stroke was drawn in (see :func:`view_frame`), checked; None for the default front view.
+    """The camera a stroke was drawn in, checked; None means the default front view.
 
-    Fields: ``canvas`` ``[w, h]`` pixels; ``eye``, ``target``, ``up`` 3-vectors;
-    ``scale`` pixels per model unit (orthographic camera).
+    Fields (all optional): ``canvas`` ``[w, h]`` pixels of the page's canvas;
+    ``quat`` ``[x, y, z, w]`` the camera orientation (three.js
+    ``camera.quaternion``; identity looks along world -z); ``target``
+    ``[x, y, z]`` the world point at the canvas centre; ``scale`` canvas pixels
+    per world unit (orthographic camera).
     """
     if x is None:
         return None
     if not isinstance(x, dict):
         raise RequestError("view must be an object", "view")
-    unknown = set(x) - {"canvas", "eye", "target", "up", "scale"}
+    unknown = set(x) - {"canvas", "quat", "target", "scale"}
     if unknown:
         raise RequestError(f"view has unknown fields {sorted(unknown)}", "view")
     out = {}
@@ -100,14 +103,19 @@ def view(x) -> dict | None:
         if not ((1 <= c) & (c <= MAX_CANVAS)).all():
             raise RequestError(f"view.canvas sides must be in 1..{MAX_CANVAS}", "view.canvas")
         out["canvas"] = c
-    for k in ("eye", "target", "up"):
-        if k in x:
-            out[k] = _vec(x[k], f"view.{k}", 3)
+    if "quat" in x:
+        q = _vec(x["quat"], "view.quat", 4)
+        n = float(np.linalg.norm(q))
+        if not n > 1e-6:
+            raise RequestError("view.quat must be a non-zero quaternion", "view.quat")
+        out["quat"] = q / n
+    if "target" in x:
+        out["target"] = _vec(x["target"], "view.target", 3)
     if "scale" in x:
-        s = _num(x["scale"], "view.scale")
-        if not s > 0:
+        sc = _num(x["scale"], "view.scale")
+        if not sc > 0:
             raise RequestError("view.scale must be positive", "view.scale")
-        out["scale"] = s
+        out["scale"] = sc
     return out
 
 
@@ -121,14 +129,65 @@ def _b64(a, dtype) -> str:
     return base64.b64encode(np.ascontiguousarray(a, dtype=dtype).tobytes()).decode("ascii")
 
 
-# --------------------------------------------------------------------- studio
+# ----------------------------------------------------------------- views
+def _rotation(q) -> np.ndarray:
+    from rigkit.skinning.deform import quat_to_matrix
+
+    return quat_to_matrix(np.asarray(q, dtype=np.float64).reshape(1, 4))[0]
+
+
+class PageView:
+    """Maps the page's canvas pixels (any zoom, pan, orbit) to the library's canvas pixels.
+
+    The library's canvas (``RiggedModel.canvas``, fixed per model) maps a pixel
+    to the camera plane through the world origin, ``S = max(w, h) / 2`` pixels
+    per world unit. The page's orthographic camera may be zoomed and panned:
+    a page pixel is first placed in the world (on the plane through
+    ``view.target`` facing the camera), then expressed in the library's pixels
+    of the same camera orientation. Depth along the view direction is dropped,
+    exactly as the library's projection does.
+    """
+
+    def __init__(self, v: dict | None, canvas):
+        v = v or {}
+        self.q = v.get("quat")
+        self.R = np.eye(3) if self.q is None else _rotation(self.q)
+        self.page = v.get("canvas", np.array([canvas.width, canvas.height], dtype=float))
+        self.scale = float(v.get("scale", canvas.S))
+        self.target = v.get("target", np.zeros(3))
+        self.canvas = canvas
+
+    @property
+    def library_view(self) -> dict | None:
+        """The view as the library takes it (None for the front view)."""
+        if self.q is None or np.allclose(self.R, np.eye(3), atol=1e-9):
+            return None
+        return {"quat": [round(float(x), 9) for x in self.q]}
+
+    def to_library(self, P: np.ndarray) -> np.ndarray:
+        """(n, 2) page pixels -> (n, 2) library canvas pixels."""
+        right, up = self.R[:, 0], self.R[:, 1]
+        u = (P[:, 0] - self.page[0] / 2) / self.scale + float(self.target @ right)
+        v = (self.page[1] / 2 - P[:, 1]) / self.scale + float(self.target @ up)
+        c = self.canvas
+        return np.stack([u * c.S + c.width / 2, c.height / 2 - v * c.S], axis=1)
+
+    def offset_to_library(self, d: np.ndarray) -> list:
+        """A world displacement -> ``[dx, dy]`` library canvas pixels in this view (its in-plane part)."""
+        c = self.canvas
+        return [float(d @ self.R[:, 0]) * c.S, -float(d @ self.R[:, 1]) * c.S]
+
+
+# ---------------------------------------------------------------- studio
 class Studio:
     """A session's model with a lock, validated operations and JSON state.
 
     Parameters
     ----------
     model_factory : callable, optional
-        Makes an empty model (default: ``rigkit.sketch.model.RiggedModel()``).
+        Makes an empty model (default: ``rigkit.sketch.model.RiggedModel()``,
+        an 800 x 600 library canvas; the page's own canvas and camera are
+        mapped onto it by :class:`PageView`).
     """
 
     def __init__(self, model_factory=None):
@@ -142,6 +201,7 @@ class Studio:
         self.rev = 0
         self.last_op_ms = 0.0
         self.busy: str = ""
+        self._redo_depth = 0
 
     # .................................................................. ops
     def apply(self, req) -> dict:
@@ -163,30 +223,60 @@ class Studio:
             finally:
                 self.busy = ""
             self.last_op_ms = 1e3 * (time.perf_counter() - t)
+            if op == "undo":
+                self._redo_depth += 1
+            elif op == "redo":
+                self._redo_depth -= 1
+            else:
+                self._redo_depth = 0
             self.rev += 1
             return self.state()
+
+    def _view(self, req) -> PageView:
+        return PageView(view(req.get("view")), self.model.canvas)
 
     def _op_add_part(self, req):
         _fields(req, {"stroke", "view"}, "add_part")
         P = points(req.get("stroke"), "stroke", 3)
-        self.model.add_part(P.tolist(), view=view(req.get("view")))
+        pv = self._view(req)
+        Q = np.round(pv.to_library(P), 3)
+        self.model.add_part(Q.tolist(), view=pv.library_view)
 
     def _op_cut(self, req):
         _fields(req, {"stroke", "view"}, "cut")
         P = points(req.get("stroke"), "stroke", 2)
-        self.model.cut(P.tolist(), view=view(req.get("view")))
+        pv = self._view(req)
+        self.model.cut(np.round(pv.to_library(P), 3).tolist(), view=pv.library_view)
 
     def _op_merge(self, req):
-        _fields(req, {"part", "target", "offset", "snap"}, "merge")
+        _fields(req, {"part", "target", "offset", "snap", "view"}, "merge")
         n = max(self.n_parts - 1, 0)
         part = _int(req.get("part"), "part", 0, n)
         target = _int(req.get("target"), "target", 0, n)
+        if part == target:
+            raise RequestError("part and target must be different parts", "merge")
         kw = {}
+        pv = self._view(req)
         if req.get("offset") is not None:
-            kw["offset"] = _vec(req["offset"], "offset", 3).tolist()
+            kw["offset"] = pv.offset_to_library(_vec(req["offset"], "offset", 3))
+            kw["view"] = pv.library_view
         if req.get("snap") is not None:
-            kw["snap"] = _snap(req["snap"])
+            kw["snap"] = self._snap(req["snap"], part, target)
         self.model.merge(part, target, **kw)
+
+    def _snap(self, x, part, target) -> dict:
+        """``{"joint": j, "target_joint": k}`` with global joint indices -> local to each part."""
+        if not isinstance(x, dict) or set(x) - {"joint", "target_joint"}:
+            raise RequestError('snap must be {"joint": j, "target_joint": k} (model joint indices)', "snap")
+        out = {}
+        for key, p in (("joint", part), ("target_joint", target)):
+            if key in x:
+                j = _int(x[key], f"snap.{key}", 0, max(self.n_joints - 1, 0))
+                i, local = self.model.locate_joint(j, f"snap.{key}")
+                if i != p:
+                    raise RequestError(f"snap.{key} {j} is not a joint of part {p}", "snap")
+                out[key] = local
+        return out
 
     def _op_collapse_bone(self, req):
         _fields(req, {"bone"}, "collapse_bone")
@@ -226,225 +316,193 @@ class Studio:
     def rotations(self, x) -> np.ndarray:
         """Per-bone unit quaternions ``(x, y, z, w)``, checked against the model's bone count."""
         b = self.n_bones
+        if b == 0:
+            raise RequestError("the model has no bones to pose: draw a part first", "rotations")
         if not isinstance(x, list) or len(x) != b:
             raise RequestError(f"rotations must be a list of {b} quaternions [x, y, z, w]", "rotations")
         Q = np.array([_vec(q, f"rotations[{i}]", 4) for i, q in enumerate(x)]).reshape(b, 4)
-        norm = np.linalg.norm(Q, axis=1) if b else np.zeros(0)
-        if b and (norm < 1e-6).any():
+        norm = np.linalg.norm(Q, axis=1)
+        if (norm < 1e-6).any():
             raise RequestError("rotations must be non-zero quaternions", "rotations")
-        return Q / norm[:, None] if b else Q
+        return Q / norm[:, None]
 
     # ............................................................... files
     def glb(self) -> bytes:
         with self.lock:
-            if self.mesh is None:
+            if not self.n_parts:
                 raise RequestError("the model is empty: draw a part first", "export")
             return self.model.to_glb()
 
     def session_json(self) -> str:
-        with self.lock, tempfile.TemporaryDirectory(prefix="rigkit-web-") as d:
-            path = Path(d) / "session.json"  # a name chosen here, never by the client
-            self.model.save(path)
-            return path.read_text()
+        """The session file (canvas and operation log) as JSON text."""
+        with self.lock:
+            return json.dumps(self.model.to_session(), indent=1) + "\n"
 
     def load_session(self, text: str) -> dict:
-        """Replace the model by a saved session (JSON text); unchanged on error."""
+        """Replace the model by a replayed session file (JSON text); unchanged on error."""
+        from rigkit.sketch.session import replay
+
         try:
-            json.loads(text)
+            data = json.loads(text)
         except ValueError as exc:
             raise RequestError(f"session file is not valid JSON ({exc})", "session") from None
-        with tempfile.TemporaryDirectory(prefix="rigkit-web-") as d:
-            path = Path(d) / "session.json"
-            path.write_text(text)
-            new = _load_model(self._factory, path)
+        new = replay(data, source="session file")  # a new model: the current one is untouched on error
         with self.lock:
             self.model = new
+            self._redo_depth = 0
             self.rev += 1
             return self.state()
 
     def import_glb(self, data: bytes) -> dict:
+        """Replace the model by a skinned GLB (mesh, skin joints, weights)."""
         from rigkit.io.gltf import read_glb
 
         with tempfile.TemporaryDirectory(prefix="rigkit-web-") as d:
-            path = Path(d) / "import.glb"
+            path = Path(d) / "import.glb"  # a name chosen here, never by the client
             path.write_bytes(data)
             g = read_glb(path)
         from rigkit.core.mesh import Mesh
-        from rigkit.core.skeleton import Skeleton
 
         mesh = Mesh(g.V, g.F, source="import.glb")
-        skel = None
-        if len(g.bone_names):
-            skel = _skeleton_from_heads(g.bone_heads, g.bone_parents, mesh, g.bone_names)
-        return self._import(mesh, skel)
+        if not len(g.bone_names):
+            raise RequestError("the GLB has no skin: import an OBJ with a TGF skeleton instead", "import")
+        skel = skeleton_from_glb(g.bone_heads, g.bone_parents, mesh, "import.glb")
+        return self._import(mesh, skel, g.W)
 
     def import_obj_tgf(self, obj: str, tgf: str | None) -> dict:
+        """Replace the model by an OBJ mesh and a TGF skeleton (bone heat weights)."""
         from rigkit.io import read_mesh, read_tgf
 
+        if not tgf:
+            raise RequestError("an OBJ import needs its TGF skeleton too", "import")
         with tempfile.TemporaryDirectory(prefix="rigkit-web-") as d:
-            p = Path(d) / "import.obj"
+            p = Path(d) / "import.obj"  # names chosen here, never by the client
             p.write_text(obj)
             mesh = read_mesh(p)
-            skel = None
-            if tgf:
-                q = Path(d) / "import.tgf"
-                q.write_text(tgf)
-                skel = read_tgf(q)
-        return self._import(mesh, skel)
+            q = Path(d) / "import.tgf"
+            q.write_text(tgf)
+            skel = read_tgf(q)
+        return self._import(mesh, skel, None)
 
-    def _import(self, mesh, skel) -> dict:
+    def _import(self, mesh, skel, W) -> dict:
+        mesh.require_closed_manifold("imported mesh")
         new = self._factory()
-        if not hasattr(new, "import_rig"):
-            raise RequestError("this version of the sketch library cannot import meshes", "import")
-        new.import_rig(mesh, skel)
+        add = getattr(new, "add_rig", None) or getattr(new, "import_rig", None)
+        if add is None:
+            raise RequestError("this version of the sketch library cannot import rigs", "import")
+        add(mesh, skel, W) if W is not None else add(mesh, skel)
         with self.lock:
             self.model = new
+            self._redo_depth = 0
             self.rev += 1
             return self.state()
 
     # ............................................................... state
     @property
-    def mesh(self):
-        return getattr(self.model, "mesh", None)
-
-    @property
-    def skeleton(self):
-        return getattr(self.model, "skeleton", None)
+    def n_parts(self) -> int:
+        return len(self.model.parts)
 
     @property
     def n_bones(self) -> int:
-        s = self.skeleton
-        return 0 if s is None else s.n_bones
+        return int(sum(p.skeleton.n_bones for p in self.model.parts))
 
     @property
     def n_joints(self) -> int:
-        s = self.skeleton
-        return 0 if s is None else s.n_joints
-
-    @property
-    def n_parts(self) -> int:
-        return len(getattr(self.model, "parts", ()) or ())
+        return int(sum(p.skeleton.n_joints for p in self.model.parts))
 
     def state(self, posed: bool = False) -> dict:
-        """The model as compact JSON (see the module doc); ``posed`` adds posed positions."""
+        """The model as compact JSON (see the module doc); ``posed`` adds the CPU-posed positions."""
         m = self.model
+        parts = m.parts
         out = {
             "rev": self.rev,
             "op_ms": round(self.last_op_ms, 2),
-            "can_undo": bool(_call(m, "can_undo", False)),
-            "can_redo": bool(_call(m, "can_redo", False)),
+            "can_undo": len(m.operations) > 0,
+            "can_redo": self._redo_depth > 0,
             "mesh": None,
             "skeleton": None,
             "skin": None,
             "parts": [],
             "pose": None,
         }
-        mesh = self.mesh
-        if mesh is None:
+        if not parts:
             return out
+        mesh, skel, W = m.mesh, m.skeleton, m.W
+        nv = [p.mesh.n_vertices for p in parts]
+        nj = [p.skeleton.n_joints for p in parts]
+        nb = [p.skeleton.n_bones for p in parts]
+        jo, bo = np.concatenate([[0], np.cumsum(nj)]), np.concatenate([[0], np.cumsum(nb)])
         out["mesh"] = {
             "n_vertices": mesh.n_vertices,
             "n_faces": mesh.n_faces,
-            "closed": bool(mesh.is_closed),
-            "manifold": bool(mesh.is_edge_manifold),
+            "closed": bool(all(p.mesh.is_closed for p in parts)),
+            "manifold": bool(all(p.mesh.is_edge_manifold for p in parts)),
             "position": _b64(mesh.V, "<f4"),
             "index": _b64(mesh.F, "<u4"),
+            "part": _b64(np.repeat(np.arange(len(parts)), nv), "<u2"),
         }
-        labels = getattr(m, "vertex_part", None)
-        if labels is not None:
-            out["mesh"]["part"] = _b64(np.asarray(labels), "<u2")
-        out["parts"] = _parts(m)
-        skel = self.skeleton
-        W = getattr(m, "W", None)
-        if skel is not None and skel.n_bones:
-            tree = skel.tree
-            out["skeleton"] = {
-                "joints": np.round(skel.C, 6).tolist(),
-                "bones": tree.BE.tolist(),
-                "parents": tree.P.tolist(),
-                "names": list(skel.names),
-            }
-            if W is not None:
-                from rigkit.io.gltf import skin_influences
+        out["parts"] = [
+            {"id": i, "vertices": nv[i], "joints": list(range(int(jo[i]), int(jo[i + 1]))),
+             "bones": list(range(int(bo[i]), int(bo[i + 1])))}
+            for i in range(len(parts))
+        ]
+        tree = skel.tree
+        out["skeleton"] = {
+            "joints": np.round(skel.C, 6).tolist(),
+            "bones": tree.BE.tolist(),
+            "parents": tree.P.tolist(),
+            "names": list(skel.names),
+        }
+        from rigkit.io.gltf import skin_influences
 
-                idx, w, _ = skin_influences(mesh, skel, W)
-                out["skin"] = {"index": _b64(idx, "<u2"), "weight": _b64(w, "<f4")}
-            Q = getattr(m, "rotations", None)
-            if Q is not None:
-                out["pose"] = np.asarray(Q, dtype=float).round(7).tolist()
-            if posed:
-                out["posed_position"] = _b64(self.posed_vertices(), "<f4")
+        idx, w, _ = skin_influences(mesh, skel, W)
+        out["skin"] = {"index": _b64(idx, "<u2"), "weight": _b64(w, "<f4")}
+        out["pose"] = np.asarray(m.current_pose(), dtype=float).round(7).tolist()
+        if posed:
+            out["posed_position"] = _b64(m.posed_vertices(), "<f4")
         return out
 
-    def posed_vertices(self) -> np.ndarray:
-        """The mesh posed by the current rotations (what the browser shows, on the CPU)."""
-        m = self.model
-        f = getattr(m, "posed_vertices", None)
-        if callable(f):
-            return np.asarray(f())
-        from rigkit.skinning.deform import pose_vertices
 
-        return pose_vertices(m.mesh.V, m.W, m.skeleton, m.rotations, method="lbs")
+def skeleton_from_glb(heads, parents, mesh, source):
+    """The skeleton of a glTF skin written like :func:`rigkit.io.gltf.write_glb` does.
 
-
-def _call(obj, name, default):
-    v = getattr(obj, name, default)
-    return v() if callable(v) else v
-
-
-def _parts(m) -> list:
-    parts = getattr(m, "parts", None) or []
-    out = []
-    for i, p in enumerate(parts):
-        d = {"id": i}
-        for k in ("name", "bones", "joints"):
-            v = getattr(p, k, None) if not isinstance(p, dict) else p.get(k)
-            if v is not None:
-                d[k] = np.asarray(v).tolist() if not isinstance(v, str) else v
-        out.append(d)
-    return out
-
-
-def _snap(x):
-    if isinstance(x, dict):
-        allowed = {"joint", "bone", "t"}
-        if set(x) - allowed:
-            raise RequestError(f"snap has unknown fields {sorted(set(x) - allowed)}", "snap")
-        out = {}
-        if "joint" in x:
-            out["joint"] = _int(x["joint"], "snap.joint", 0, 1 << 20)
-        if "bone" in x:
-            out["bone"] = _int(x["bone"], "snap.bone", 0, 1 << 20)
-        if "t" in x:
-            out["t"] = _num(x["t"], "snap.t")
-        return out
-    if isinstance(x, bool):
-        return x
-    raise RequestError("snap must be an object like {\"joint\": 3} or a boolean", "snap")
-
-
-def _load_model(factory, path):
-    cls = factory if isinstance(factory, type) else type(factory())
-    load = getattr(cls, "load", None)
-    if load is None:
-        raise RequestError("this version of the sketch library cannot load sessions", "session")
-    return load(path)
-
-
-def _skeleton_from_heads(heads, parents, mesh, names):
-    """A joint/bone skeleton from a glTF skin: one bone per parent-child node pair, tips for leaves."""
+    Each skin node is a *bone*, placed at its start joint and parented to
+    the bone whose tip it starts from. So bone ``i`` runs from its node to its
+    children's node position; a childless bone's tip is not stored in glTF
+    and is put where the bone, continued along its parent's direction (or
+    towards the mesh centre for a lone root), leaves 80 % of the mesh's extent.
+    Bone order is the skin's, so the file's weights apply unchanged.
+    """
     from rigkit.core.skeleton import Skeleton
 
     heads = np.asarray(heads, dtype=np.float64)
     parents = np.asarray(parents, dtype=np.int64)
     b = len(heads)
-    BE = [(int(p), i) for i, p in enumerate(parents) if p >= 0]
-    C = list(heads)
-    has_child = np.zeros(b, bool)
-    has_child[parents[parents >= 0]] = True
-    for i in np.flatnonzero(~has_child):  # leaf nodes: a bone towards the farthest vertex they would pull
-        d = mesh.V - heads[i]
-        tip = heads[i] + 0.5 * d[np.argmax(np.einsum("ij,ij->i", d, d))]
-        C.append(tip)
-        BE.append((int(i), len(C) - 1))
-    return Skeleton(np.asarray(C), np.asarray(BE, dtype=np.int64).reshape(-1, 2), source="import.glb")
+    tol = 1e-9 * max(mesh.bbox_diagonal, 1e-300)
+    C: list = []
+
+    def joint(x):
+        for k, c in enumerate(C):
+            if np.linalg.norm(c - x) <= tol:
+                return k
+        C.append(np.asarray(x, dtype=np.float64))
+        return len(C) - 1
+
+    child = np.full(b, -1)
+    for i in range(b):
+        if parents[i] >= 0 and child[parents[i]] < 0:
+            child[parents[i]] = i
+    BE = []
+    for i in range(b):
+        h = joint(heads[i])
+        if child[i] >= 0:
+            tip = heads[child[i]]
+        else:
+            p = parents[i]
+            d = heads[i] - heads[p] if p >= 0 else mesh.V.mean(axis=0) - heads[i]
+            n = float(np.linalg.norm(d))
+            d = d / n if n > 0 else np.array([0.0, 1.0, 0.0])
+            reach = float(((mesh.V - heads[i]) @ d).max())
+            tip = heads[i] + 0.8 * max(reach, 1e-3 * mesh.bbox_diagonal) * d
+        BE.append((h, joint(tip)))
+    return Skeleton(np.asarray(C), np.asarray(BE, dtype=np.int64).reshape(-1, 2), source=source)

@@ -1,0 +1,155 @@
+"""``rigkit face``: a per-actor blendshape rig from a generic rig, the actor's neutral and scans."""
+
+from __future__ import annotations
+
+import argparse
+
+from rigkit.cli.common import Progress, add_parser, write_json
+
+FORMATS = """\
+file formats:
+  --generic DIR        neutral.obj + one OBJ per blendshape (the file stem is the name);
+                       OBJs named as combos in --combos are the generic combo shapes
+  --samples DIR        one OBJ per scan, same vertices and faces, any head pose
+  --stationary-mask,   JSON list of 0-based vertex indices ([12, 13, 99]) or a text
+  --rigid-mask FILE    file of whitespace/comma separated 0-based indices (# comments)
+  --weights-init FILE  JSON {"scan": {"shape": weight in [0, 1]}} (scan = OBJ stem)
+  --combos FILE        JSON {"comboName": ["shapeA", "shapeB", ...]}
+  --keep FILE          JSON list or text file (one per line) of shapes not to optimise
+  --settings FILE      TOML or JSON with any FaceParams key: iterations, beta, kappa,
+                       theta, sparseness, closeness, tolerance, rigid_threshold,
+                       split_asymmetric, split_width, chunk, weight_solver
+outputs (in -o OUTDIR): neutral.obj, <shape>.obj and <combo>.obj (input polygons kept),
+  rig.glb (morph targets), weights.json (per scan: weights, rotation R and translation t
+  with v_rig = R v_scan + t, residual), debug/iterN/*.obj with --debug
+"""
+
+
+def register(sub):
+    p = add_parser(
+        sub,
+        "face",
+        "Build an actor's blendshape rig: deformation transfer, scan alignment and weights, "
+        "gradient-space refinement (Example-Based Facial Rigging).",
+        "rigkit face --generic generic/ --target actor_neutral.obj --samples scans/ -o out/ "
+        "--combos combos.json --json out/stats.json",
+    )
+    p.epilog = FORMATS + "\n" + p.epilog
+    p.formatter_class = argparse.RawDescriptionHelpFormatter
+    p.add_argument("--generic", required=True, metavar="DIR", help="generic rig folder (neutral.obj + shapes)")
+    p.add_argument("--target", required=True, metavar="NEUTRAL.obj", help="the actor's neutral")
+    p.add_argument("--samples", required=True, metavar="DIR", help="folder of scans (OBJ)")
+    p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")
+    p.add_argument("--settings", metavar="FILE", help="FaceParams overrides (TOML/JSON)")
+    p.add_argument("--keep", metavar="FILE", help="blendshapes not to optimise")
+    p.add_argument("--stationary-mask", metavar="FILE", help="vertices that never move")
+    p.add_argument("--rigid-mask", metavar="FILE", help="vertices used to align the scans")
+    p.add_argument("--weights-init", metavar="FILE", help="initial weight guesses per scan")
+    p.add_argument("--combos", metavar="FILE", help="combination shapes to build")
+    p.add_argument("--iterations", type=int, metavar="N", help="refinement iterations (overrides settings)")
+    p.add_argument("--debug", action="store_true", help="write the shapes of every iteration as OBJ")
+    p.add_argument("--json", metavar="STATS.json", help="write statistics")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from rigkit.core.errors import InputError
+    from rigkit.face import files
+    from rigkit.face.pipeline import FaceParams, build_face_rig
+    from rigkit.io import write_mesh
+
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise InputError("output exists and is not a folder", out)
+    prog = Progress(["read", "rig", "write"], args.quiet, desc="face")
+    try:
+        with prog.stage("read"):
+            if args.settings:
+                from rigkit.io.settings import load_settings
+
+                params = load_settings(args.settings, FaceParams)
+            else:
+                params = FaceParams()
+            if args.iterations is not None:
+                if args.iterations < 0:
+                    raise InputError("must be >= 0", "--iterations")
+                params.iterations = args.iterations
+            combos = files.read_json(args.combos, "combos") if args.combos else None
+            combo_names = list(combos) if isinstance(combos, dict) else []
+            generic, combo_shapes = files.read_generic_dir(args.generic, combo_names)
+            target = files.read_target(args.target, generic)
+            scan_names, scans = files.read_scans(args.samples, generic)
+            n = generic.n_vertices
+            stationary = files.read_mask(args.stationary_mask, n) if args.stationary_mask else None
+            rigid = files.read_mask(args.rigid_mask, n) if args.rigid_mask else None
+            guesses = files.read_json(args.weights_init, "weights-init") if args.weights_init else None
+            keep = files.read_keep(args.keep) if args.keep else ()
+        out.mkdir(parents=True, exist_ok=True)
+        mesh = target
+
+        def on_iteration(i, deltas, W):
+            prog.bar.set_postfix_str(f"refine: iteration {i}/{params.iterations}")
+            if args.debug:
+                d = out / "debug" / f"iter{i}"
+                d.mkdir(parents=True, exist_ok=True)
+                for name, delta in zip(names_holder[0], deltas):
+                    write_mesh(d / f"{name}.obj", mesh, mesh.V + delta)
+
+        names_holder = [list(generic.names)]
+        if params.split_asymmetric:
+            from rigkit.face.combos import split_asymmetric
+
+            names_holder[0] = list(split_asymmetric(generic, 1.0).names)  # the names only
+        stage = _Stages(prog)
+        with prog.stage("rig"):
+            res = build_face_rig(generic, target.V, scans, params, scan_names=scan_names, keep=keep,
+                                 stationary=stationary, rigid=rigid, weights_init=guesses, combos=combos,
+                                 combo_shapes=combo_shapes, on_iteration=on_iteration, progress=stage)
+        with prog.stage("write"):
+            write_mesh(out / "neutral.obj", mesh, res.rig.neutral)
+            for name, delta in zip(res.rig.names, res.rig.deltas):
+                write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
+            for name, delta in zip(res.combo_names, res.combo_deltas):
+                write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
+            write_json(out / "weights.json", res.weights_dict())
+            glb = _write_glb(out / "rig.glb", mesh, res)
+    finally:
+        prog.close()
+    stats = res.to_dict()
+    stats["times_s"] = dict(prog.times, **{"pipeline." + k: v for k, v in res.times.items()})
+    stats["glb"] = glb
+    if args.json:
+        write_json(args.json, stats)
+    if not args.quiet:
+        r = stats["fit_residual_rms"]
+        print(f"face: {res.rig.n_shapes} blendshapes, {len(res.combo_names)} combos, {len(scan_names)} scans; "
+              f"fit residual {r[0]:.4g} -> {r[-1]:.4g} (RMS) in {res.iterations_run} iterations; wrote {out}")
+    return 0
+
+
+class _Stages:
+    """Shows the pipeline's current stage on the command's progress bar."""
+
+    def __init__(self, prog):
+        self.prog = prog
+
+    def stage(self, name):
+        from contextlib import nullcontext
+
+        self.prog.bar.set_postfix_str(name)
+        return nullcontext()
+
+
+def _write_glb(path, mesh, res):
+    import numpy as np
+
+    try:
+        from rigkit.io.gltf import write_glb
+    except ImportError:  # pragma: no cover - the glTF module ships with rigkit
+        return None
+    deltas = np.concatenate([res.rig.deltas, res.combo_deltas]) if len(res.combo_names) else res.rig.deltas
+    write_glb(path, mesh.with_vertices(res.rig.neutral), morph_deltas=deltas,
+              morph_names=list(res.rig.names) + list(res.combo_names), name="face")
+    return str(path)

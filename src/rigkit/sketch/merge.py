@@ -1,0 +1,112 @@
+"""Merge two rigged parts: snap skeletons, unite meshes, stitch, smooth and reweight locally.
+
+The moved part is translated so that one of its joints lands on a joint of
+the target (the closest pair unless ``snap`` names them). The two meshes
+are united with an exact mesh boolean (``manifold3d``): the triangles of
+each mesh inside the other are removed and the two boundary loops are
+stitched along their exact intersection curve, which is the robust form of
+the loop pairing and stitching step; the weights travel with the vertices
+as interpolated vertex properties. The seam is smoothed locally
+(topological Laplacian on a few rings), the skeletons are joined at the
+snapped joint (one tree), and the weights are recomputed by bone heat only
+on the vertices near the seam and only with the bones near it; every
+other vertex keeps its weights exactly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+from rigkit.core.skeleton import Skeleton
+
+
+def _manifold(V, F, props=None):
+    import manifold3d as m3d
+
+    X = V if props is None else np.hstack([V, props])
+    return m3d.Manifold(m3d.Mesh64(vert_properties=np.array(X, dtype=np.float64, order="C"), tri_verts=np.array(F, dtype=np.uint64, order="C")))
+
+
+def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4):
+    """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part."""
+    from rigkit.sketch.cut import _ring, _smooth
+    from rigkit.sketch.model import Part
+    from rigkit.sketch.weights import local_heat, point_segment_distance
+
+    A, B = target, part
+    CA, CB = A.skeleton.C, B.skeleton.C + shift
+    VB = B.mesh.V + shift
+    # touching test before snapping (the user's placement)
+    inter = _manifold(A.mesh.V, A.mesh.F) ^ _manifold(VB, B.mesh.F)
+    if inter.is_empty() or inter.volume() <= 1e-12 * A.mesh.bbox_diagonal ** 3:
+        raise InputError("the parts do not touch; move one onto the other before merging", "merge")
+    # snap joints
+    jb = snap.get("joint")
+    ka = snap.get("target_joint")
+    for name, val, n in (("joint", jb, len(CB)), ("target_joint", ka, len(CA))):
+        if val is not None and (not isinstance(val, int) or isinstance(val, bool) or not 0 <= val < n):
+            raise InputError(f"snap {name} must be a joint index in [0, {n})", "merge snap")
+    D = np.linalg.norm(CB[:, None, :] - CA[None, :, :], axis=2)
+    if jb is None and ka is None:
+        jb, ka = np.unravel_index(np.argmin(D), D.shape)
+    elif jb is None:
+        jb = int(np.argmin(D[:, ka]))
+    elif ka is None:
+        ka = int(np.argmin(D[jb]))
+    jb, ka = int(jb), int(ka)
+    move = CA[ka] - CB[jb]
+    CB = CB + move
+    VB = VB + move
+    bA, bB = A.skeleton.n_bones, B.skeleton.n_bones
+    WA = np.hstack([A.W, np.zeros((A.mesh.n_vertices, bB))])
+    WB = np.hstack([np.zeros((B.mesh.n_vertices, bA)), B.W])
+    U = _manifold(A.mesh.V, A.mesh.F, WA) + _manifold(VB, B.mesh.F, WB)
+    if U.num_vert() == 0 or len(U.decompose()) != 1:
+        raise InputError("the snapped parts do not overlap; move one onto the other before merging", "merge")
+    out = U.to_mesh64()
+    X = np.asarray(out.vert_properties, dtype=np.float64)
+    V, W = X[:, :3].copy(), X[:, 3:].copy()
+    F = np.asarray(out.tri_verts, dtype=np.int64)
+    # property vertices that share a position (along the seam) are one vertex; average their weights
+    _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)
+    inv = inv.ravel()
+    if len(first) < len(V):
+        cnt = np.bincount(inv)
+        Wm = np.zeros((len(first), W.shape[1]))
+        np.add.at(Wm, inv, W)
+        W = Wm / cnt[:, None]
+        V = V[first]
+        F = inv[F]
+    W = np.clip(W, 0, None)
+    W /= np.maximum(W.sum(axis=1, keepdims=True), 1e-300)
+    # seam = vertices that are in neither input
+    orig = np.vstack([A.mesh.V, VB])
+    d, _ = cKDTree(orig).query(V)
+    seam = d > 1e-9 * A.mesh.bbox_diagonal
+    region = seam.copy()
+    for _ in range(rings):
+        region = _ring(F, region, len(V))
+    smooth = _ring(F, _ring(F, seam, len(V)), len(V))
+    V = _smooth(V, F, smooth, params.smoothing_factor)
+    # joined skeleton: B's joint jb becomes A's joint ka
+    keepB = np.arange(len(CB)) != jb
+    remapB = np.full(len(CB), -1)
+    remapB[keepB] = len(CA) + np.arange(keepB.sum())
+    remapB[jb] = ka
+    C = np.vstack([CA, CB[keepB]])
+    BE = np.vstack([A.skeleton.BE, remapB[B.skeleton.BE]])
+    skel = Skeleton(C, BE)
+    # local heat with the bones near the seam
+    Ds = point_segment_distance(V[seam], C[BE[:, 0]], C[BE[:, 1]]) if seam.any() else np.zeros((0, len(BE)))
+    near = set(np.flatnonzero(np.any(BE == ka, axis=1)).tolist())
+    if len(Ds):
+        reach = 2.0 * np.max(Ds.min(axis=1))
+        near |= set(np.flatnonzero(Ds.min(axis=0) <= reach).tolist())
+    W = local_heat(V, F, W, region, C, BE, sorted(near))
+    mesh = Mesh(V, F, check_degenerate=False)
+    if not (mesh.is_closed and mesh.is_edge_manifold):
+        raise InputError("the merge did not give a closed manifold mesh; move the part slightly", "merge")
+    return Part(mesh=mesh, skeleton=skel, W=W, outline=None, view=A.view)

@@ -1,0 +1,430 @@
+"""Bounded biharmonic weights (Jacobson et al. 2011) on a tetrahedralised surface.
+
+The pipeline of the rig-guided field thesis:
+
+1. sample control points along every bone (inside the mesh),
+2. tetrahedralise the closed surface with TetGen, keeping every surface vertex
+   (no Steiner points on the boundary) and every control point,
+3. boundary conditions: control points on bone ``b`` get weight 1 for ``b``
+   and 0 for every other bone,
+4. minimise the biharmonic energy ``sum_j w_j^T Q w_j`` with
+   ``Q = L M^{-1} L`` subject to the boundary conditions and ``0 <= w <= 1``,
+5. return the surface vertices' weights, rows scaled to partition of unity.
+
+Step 4 is our own solver (:func:`bbw_solve`): one Cholesky factorisation of
+the free block gives the unconstrained biharmonic weights of all bones at
+once; the bounds are then enforced per bone by a primal-dual active-set
+method started from that solution, whose systems are factorised with CHOLMOD.
+It agrees with ``igl.bbw`` to solver tolerance and is faster (see
+``bench/skinning.py``).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import scipy.sparse as sp
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+from rigkit.core.skeleton import Skeleton
+from rigkit.core.solvers import HAVE_CHOLMOD, factorize
+from rigkit.skinning.weights import (
+    SkinningResult,
+    check_inputs,
+    mean_edge_length,
+    normalize_rows,
+    point_segment_distances,
+)
+
+#: Default TetGen radius-edge quality bound (TetGen's own default).
+TET_QUALITY = 2.0
+
+
+class _Stages:
+    def __init__(self, progress):
+        self.progress = progress
+        self.timings: dict[str, float] = {}
+        self._name = None
+        self._t = 0.0
+        self._t0 = time.perf_counter()
+
+    def start(self, name: str) -> None:
+        self.stop()
+        if self.progress is not None:
+            self.progress(name)
+        self._name, self._t = name, time.perf_counter()
+
+    def stop(self) -> None:
+        if self._name is not None:
+            self.timings[self._name] = self.timings.get(self._name, 0.0) + time.perf_counter() - self._t
+            self._name = None
+
+    def finish(self) -> dict:
+        self.stop()
+        self.timings["total"] = time.perf_counter() - self._t0
+        return self.timings
+
+
+# --------------------------------------------------------------------------- domain
+def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | None = None):
+    """Control points along the bones that lie inside the mesh.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Closed surface.
+    skeleton : Skeleton
+    samples_per_bone : int, optional
+        Segments per bone (``samples_per_bone + 1`` points, joints included).
+        Default: bone length over the mean surface edge length, at least 2.
+
+    Returns
+    -------
+    P : (k, 3) float array
+        Control points (each joint once).
+    bone : (k,) int array
+        Bone each point constrains, -1 for joints shared by several bones
+        (they are kept as tet vertices but left free).
+    warnings : list of str
+
+    Raises
+    ------
+    InputError
+        If a bone has no point inside the mesh.
+
+    Notes
+    -----
+    Points outside the surface (winding number below 1/2) are dropped, and so
+    are points closer than a quarter of the mean edge length to the surface,
+    which would only make slivers; a bone whose points are all that close
+    keeps its deepest inside point.
+    """
+    import igl
+
+    V, F = mesh.V, mesh.F
+    C, BE = skeleton.C, skeleton.BE
+    h = mean_edge_length(V, F)
+    lengths = skeleton.bone_lengths
+    if samples_per_bone is None:
+        nseg = np.maximum(np.ceil(lengths / h).astype(int), 2)
+    else:
+        if int(samples_per_bone) < 1:
+            raise InputError(f"samples_per_bone must be at least 1, got {samples_per_bone}", "samples_per_bone")
+        nseg = np.full(len(BE), int(samples_per_bone))
+    # Interior samples of each bone.
+    t = np.concatenate([np.arange(1, k) / k for k in nseg])
+    bone = np.repeat(np.arange(len(BE)), nseg - 1)
+    P = C[BE[bone, 0]] + t[:, None] * (C[BE[bone, 1]] - C[BE[bone, 0]])
+    # Joints on bones: constrained to their bone if they end only one bone.
+    used, count = np.unique(BE, return_counts=True)
+    jb = np.full(len(C), -1)
+    for k in (0, 1):
+        jb[BE[:, k]] = np.arange(len(BE))
+    jbone = np.where(count == 1, jb[used], -1)
+    P = np.vstack([C[used], P])
+    bone = np.concatenate([jbone, bone])
+    # For the "keep one point per bone" rescue: points lying on each bone.
+    on_bone = [np.concatenate([np.flatnonzero(np.isin(used, BE[j])), len(used) + np.flatnonzero(bone[len(used):] == j)]) for j in range(len(BE))]
+
+    wn = np.asarray(igl.fast_winding_number(V, F, P)).ravel()
+    inside = wn > 0.5
+    tree = igl.AABB()
+    tree.init(V, F)
+    d2 = np.asarray(tree.squared_distance(V, F, P)[0]).ravel()
+    far = d2 > (0.25 * h) ** 2
+    keep = inside & far
+    warnings: list[str] = []
+    out_joints = used[~inside[: len(used)]]
+    if out_joints.size:
+        warnings.append(
+            f"{out_joints.size} joint(s) lie outside the mesh: "
+            + ", ".join(str(int(j)) for j in out_joints[:10])
+            + " (0-based); only the bone parts inside constrain the weights"
+        )
+    for j in range(len(BE)):
+        if (keep & (bone == j)).any():
+            continue
+        cand = on_bone[j][inside[on_bone[j]]]
+        if cand.size == 0:
+            raise InputError(f"bone {j} lies outside the mesh (no point of it is inside)", skeleton.source)
+        best = cand[np.argmax(d2[cand])]
+        keep[best] = True
+        bone[best] = j
+        warnings.append(f"bone {j} runs closer to the surface than a quarter edge length; it keeps one control point")
+    return P[keep], bone[keep], warnings
+
+
+def tetrahedralize_with_bones(mesh: Mesh, skeleton: Skeleton, *, samples_per_bone: int | None = None, tet_quality: float | None = TET_QUALITY):
+    """TetGen tetrahedralisation of the closed surface with the bone control points inside.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Closed, edge-manifold surface.
+    skeleton : Skeleton
+    samples_per_bone : int, optional
+        See :func:`bone_control_points`.
+    tet_quality : float or None
+        TetGen radius-edge ratio bound (switch ``q``); None for no quality
+        refinement.
+
+    Returns
+    -------
+    TV : (N, 3) float array
+        Tet vertices; ``TV[:n] == mesh.V`` exactly, then the control points,
+        then TetGen's interior Steiner points.
+    TT : (t, 4) int array
+        Tetrahedra.
+    b : (k,) int array
+        Constrained tet vertices.
+    bc : (k, n_bones) float array
+        Their weights (one-hot rows).
+    warnings : list of str
+    """
+    import tetgen
+
+    mesh.require_closed_manifold("BBW")
+    P, bone, warnings = bone_control_points(mesh, skeleton, samples_per_bone)
+    n = mesh.n_vertices
+    VV = np.vstack([mesh.V, P])
+    switches = "pYQ" if tet_quality is None else f"pq{float(tet_quality):g}YQ"
+    try:
+        gen = tetgen.TetGen(VV, mesh.F.astype(np.int32))
+        TV, TT = gen.tetrahedralize(switches=switches)[:2]
+    except RuntimeError as exc:  # TetGen refuses e.g. self-intersecting surfaces
+        raise InputError(f"TetGen could not tetrahedralise the surface ({exc}); is it self-intersecting?", mesh.source) from None
+    TV = np.asarray(TV, dtype=np.float64)
+    TT = np.asarray(TT, dtype=np.int64)
+    if TV.shape[0] < len(VV) or not np.array_equal(TV[: len(VV)], VV):
+        raise InputError("TetGen moved or merged input vertices (duplicate or nearly coincident points?)", mesh.source)
+    used = np.zeros(len(TV), bool)
+    used[TT.ravel()] = True
+    if not used[:n].all():
+        raise InputError(f"{int((~used[:n]).sum())} surface vertices are not in any tetrahedron", mesh.source)
+    if not used.all():  # drop unused Steiner/control points, keep order
+        remap = np.cumsum(used) - 1
+        keep_ctrl = used[n : len(VV)]
+        P, bone = P[keep_ctrl], bone[keep_ctrl]
+        TV, TT = TV[used], remap[TT]
+    b_ctrl = n + np.flatnonzero(bone >= 0)
+    bone_ctrl = bone[bone >= 0]
+    # libigl's boundary_conditions also fixes any other tet vertex lying on a bone.
+    BE = skeleton.BE
+    A, B = skeleton.C[BE[:, 0]], skeleton.C[BE[:, 1]]
+    rest = np.arange(n + len(P), len(TV))
+    extra_b, extra_bone = np.zeros(0, np.int64), np.zeros(0, np.int64)
+    if rest.size:
+        D, _ = point_segment_distances(TV[rest], A, B)
+        on = D.min(axis=1) <= 1e-10 * mesh.bbox_diagonal
+        extra_b, extra_bone = rest[on], np.argmin(D[on], axis=1)
+    b = np.concatenate([b_ctrl, extra_b]).astype(np.int64)
+    bone_b = np.concatenate([bone_ctrl, extra_bone]).astype(np.int64)
+    bc = np.zeros((len(b), skeleton.n_bones))
+    bc[np.arange(len(b)), bone_b] = 1.0
+    return TV, TT, b, bc, warnings
+
+
+# --------------------------------------------------------------------------- solver
+def biharmonic_operator(TV: np.ndarray, TT: np.ndarray) -> sp.csc_matrix:
+    """``Q = L M^{-1} L`` with libigl's cotangent and (barycentric) mass matrices."""
+    import igl
+
+    L = igl.cotmatrix(TV, TT)
+    m = np.asarray(igl.massmatrix(TV, TT).diagonal()).ravel()
+    if not (m > 0).all():
+        raise InputError("tet mesh has zero-volume elements around some vertex", "tet mesh")
+    L = sp.csr_matrix(L)
+    return sp.csc_matrix(L.T @ sp.diags(1.0 / m) @ L)
+
+
+class _Reduced:
+    """Factorisations of principal submatrices of one SPD matrix, sharing its ordering."""
+
+    def __init__(self, Q: sp.csc_matrix):
+        self.Q = Q
+        if HAVE_CHOLMOD:
+            from sksparse.cholmod import analyze
+
+            perm = analyze(Q, ordering_method="amd").P()
+            self.rank = np.empty(len(perm), np.int64)
+            self.rank[perm] = np.arange(len(perm))
+        else:
+            self.rank = None
+
+    def factor(self, idx: np.ndarray):
+        """Factor of ``Q[idx][:, idx]``; returns a callable solving with it."""
+        Qs = self.Q[idx][:, idx]
+        if self.rank is None:
+            f = factorize(Qs, what="biharmonic system")
+            return f.solve
+        from sksparse.cholmod import analyze
+
+        # Order by the full matrix's AMD permutation: no new ordering per system.
+        order = np.argsort(self.rank[idx], kind="stable")
+        Qp = Qs[order][:, order].tocsc()
+        fac = analyze(Qp, ordering_method="natural")
+        fac.cholesky_inplace(Qp)
+        inv = np.empty_like(order)
+        inv[order] = np.arange(len(order))
+
+        def solve(r):
+            return fac(r[order])[inv]
+
+        return solve
+
+
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=200):
+    """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
+
+    Starts from ``x0`` (the unconstrained minimiser): variables outside the
+    box are fixed at the violated bound; each step solves the free block
+    exactly, then frees fixed variables whose multiplier has the wrong sign
+    and fixes free variables outside the box. Stops when both are within
+    ``tol`` (multipliers scaled by the diagonal of ``Q``).
+    """
+    Q = red.Q
+    dg = Q.diagonal()
+    x = x0.copy()
+    Alo, Ahi = x < lo, x > hi
+    it = 0
+    for it in range(1, max_iter + 1):
+        I = np.flatnonzero(~(Alo | Ahi))
+        x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
+        if I.size:
+            r = f[I] - Q[I] @ x
+            x[I] = red.factor(I)(r)
+        g = (Q @ x - f) / dg
+        free = ~(Alo | Ahi)
+        add_lo = free & (x < lo - tol)
+        add_hi = free & (x > hi + tol)
+        rel_lo = Alo & (g < -tol)
+        rel_hi = Ahi & (g > tol)
+        if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
+            return np.clip(x, lo, hi), it, True
+        Alo = (Alo & ~rel_lo) | add_lo
+        Ahi = (Ahi & ~rel_hi) | add_hi
+    return np.clip(x, lo, hi), it, False
+
+
+def bbw_solve(TV: np.ndarray, TT: np.ndarray, b: np.ndarray, bc: np.ndarray, *, tol: float = 1e-7, max_iter: int = 200, progress=None):
+    """Bounded biharmonic weights on a tet mesh: our solver.
+
+    Parameters
+    ----------
+    TV, TT : tet mesh
+    b : (k,) int array
+        Constrained vertices.
+    bc : (k, m) float array
+        Their values.
+    tol : float
+        Active-set tolerance on bound violations and on diagonal-scaled
+        multipliers.
+    max_iter : int
+        Active-set iterations per weight function.
+
+    Returns
+    -------
+    W : (N, m) float array
+        Weights in [0, 1] (not yet row-normalised).
+    stats : dict
+        ``iterations`` per weight, ``converged``, and stage times
+        ``operators``, ``unconstrained``, ``bounds``.
+    """
+    st = _Stages(progress)
+    st.start("operators")
+    N, m = TV.shape[0], bc.shape[1]
+    Q = biharmonic_operator(TV, TT)
+    free = np.setdiff1d(np.arange(N), b)
+    Qr = Q[free]
+    Qff = sp.csc_matrix(Qr[:, free])
+    Qfb = Qr[:, b]
+    Fr = -(Qfb @ bc)  # (nf, m)
+    st.start("unconstrained")
+    red = _Reduced(Qff)
+    X0 = red.factor(np.arange(len(free)))(Fr).reshape(len(free), m)
+    st.start("bounds")
+    W = np.zeros((N, m))
+    W[b] = bc
+    iters, ok = [], []
+    for j in range(m):
+        x0 = X0[:, j]
+        if (x0 >= 0).all() and (x0 <= 1).all():
+            W[free, j] = x0
+            iters.append(0)
+            ok.append(True)
+            continue
+        x, it, conv = _box_qp_active_set(red, Fr[:, j], x0, tol=tol, max_iter=max_iter)
+        W[free, j] = x
+        iters.append(it)
+        ok.append(conv)
+    timings = st.finish()
+    return W, {"iterations": iters, "converged": all(ok), **timings}
+
+
+def bbw_weights(
+    mesh: Mesh,
+    skeleton: Skeleton,
+    *,
+    samples_per_bone: int | None = None,
+    tet_quality: float | None = TET_QUALITY,
+    tol: float = 1e-7,
+    max_iter: int = 200,
+    progress=None,
+) -> SkinningResult:
+    """Bounded biharmonic skinning weights of a closed surface.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Closed, edge-manifold, consistently oriented surface.
+    skeleton : Skeleton
+        Bones ``skeleton.BE``; point handles are ignored.
+    samples_per_bone : int, optional
+        Control segments per bone (default: bone length / mean edge length).
+    tet_quality : float or None
+        TetGen radius-edge bound (default 2.0); None disables refinement.
+    tol, max_iter :
+        Active-set tolerance and iteration cap per bone (see :func:`bbw_solve`).
+    progress : callable(str), optional
+        Called with each stage name.
+
+    Returns
+    -------
+    SkinningResult
+        Surface weights, rows summing to 1 (within 1e-12) and values in
+        [0, 1]; ``timings`` has ``tetrahedralize`` and the solver stages;
+        ``info`` has the tet mesh size and active-set iteration counts.
+
+    Raises
+    ------
+    InputError
+        Open or non-manifold mesh (naming the boundary), a bone entirely
+        outside the mesh, or a surface TetGen cannot tetrahedralise.
+    """
+    check_inputs(mesh, skeleton, "BBW")
+    st = _Stages(progress)
+    st.start("tetrahedralize")
+    TV, TT, b, bc, warnings = tetrahedralize_with_bones(
+        mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
+    )
+    st.stop()
+    W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, progress=progress)
+    n = mesh.n_vertices
+    D, _ = point_segment_distances(mesh.V, skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]])
+    Ws, _ = normalize_rows(W[:n], np.argmin(D, axis=1))
+    if not stats["converged"]:
+        warnings.append("BBW active set did not converge within max_iter; weights are approximate")
+    timings = st.finish()
+    for k in ("operators", "unconstrained", "bounds"):
+        timings[k] = stats[k]
+    timings["solve"] = stats["total"]
+    timings["total"] = timings["tetrahedralize"] + stats["total"]
+    info = {
+        "tet_vertices": int(TV.shape[0]),
+        "tets": int(TT.shape[0]),
+        "constrained_vertices": int(len(b)),
+        "iterations": stats["iterations"],
+    }
+    return SkinningResult(W=Ws, method="bbw", unreached_vertices=0, warnings=warnings, timings=timings, info=info)

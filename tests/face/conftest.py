@@ -1,0 +1,17 @@
+"""Shared fixtures for the face tests: the ICT generic model (from the shared data) and a toy model."""
+
+from __future__ import annotations
+
+import pytest
+
+from rigkit.face.synthetic import load_ict, make_toy_generic
+
+
+@pytest.fixture(scope="session")
+def ict(data_dir):
+    return load_ict(data_dir / "faces" / "ict" / "ict_skin_blendshapes.npz")
+
+
+@pytest.fixture(scope="session")
+def toy():
+    return make_toy_generic()

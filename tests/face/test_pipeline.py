@@ -1,0 +1,119 @@
+import numpy as np
+import pytest
+
+from rigkit.core.errors import InputError
+from rigkit.face.combos import split_asymmetric, split_weights
+from rigkit.face.pipeline import FaceParams, build_face_rig
+from rigkit.face.synthetic import GenericModel, make_synthetic_actor
+
+
+def rel(A, B):
+    return np.linalg.norm(A - B) / np.linalg.norm(B)
+
+
+@pytest.fixture(scope="module")
+def ict_actor(ict):
+    sel = np.arange(0, 53, 2)[:20]  # 20 ICT shapes (brows, cheeks, eyes, jaw, mouth)
+    g = ict.rig.replace(deltas=ict.rig.deltas[sel], names=[ict.rig.names[i] for i in sel])
+    model = GenericModel(g, ict.identity_deltas, ict.rigid)
+    return make_synthetic_actor(model, seed=2, n_scans=16, n_holdout=0, active=5)
+
+
+def test_refinement_moves_blendshapes_towards_the_true_ones_ict(ict_actor):
+    a = ict_actor
+    res = build_face_rig(a.generic, a.neutral, a.scans, FaceParams(iterations=2), rigid=a.rigid)
+    naive = rel(a.generic.deltas, a.true_deltas)
+    transfer = rel(res.prior_deltas, a.true_deltas)
+    refined = rel(res.rig.deltas, a.true_deltas)
+    assert refined < transfer < naive
+    assert refined < 0.95 * transfer  # a real improvement, not rounding
+    assert res.residuals[-1] < res.residuals[0]
+    # the recovered head motion undoes the synthetic one (rig frame = R scan + t)
+    Rt = np.einsum("bij,bjk->bik", res.rotations, a.rotations)
+    assert np.abs(Rt - np.eye(3)).max() < 0.01
+
+
+def test_refinement_on_the_toy_face_and_result_fields(toy):
+    a = make_synthetic_actor(toy, seed=4, n_scans=10, n_holdout=0, active=3)
+    res = build_face_rig(a.generic, a.neutral, a.scans, FaceParams(iterations=3))
+    # the toy's shapes are separate bumps, so 10 scans pin them down well
+    refined = rel(res.rig.deltas, a.true_deltas)
+    assert refined < 0.5 * min(rel(res.prior_deltas, a.true_deltas), rel(a.generic.deltas, a.true_deltas))
+    d = res.to_dict()
+    assert len(d["fit_residual_rms"]) == res.iterations_run + 1
+    assert set(d["scan_residual_rms"]) == set(res.scan_names)
+    w = res.weights_dict()["scan0"]
+    assert set(w) == {"weights", "rotation", "translation", "residual_rms"}
+    assert set(w["weights"]) == set(a.generic.names)
+    assert np.allclose(res.rig.neutral, a.neutral)
+
+
+def test_keep_stationary_and_guesses(toy):
+    a = make_synthetic_actor(toy, seed=5, n_scans=8, n_holdout=0, active=3)
+    stationary = np.arange(0, a.generic.n_vertices, 11)
+    guesses = {"scan0": {"jawOpen": 1.0}}
+    res = build_face_rig(a.generic, a.neutral, a.scans, FaceParams(iterations=2, closeness=100.0),
+                         keep=["pucker"], stationary=stationary, weights_init=guesses)
+    i = res.rig.index("pucker")
+    assert np.array_equal(res.rig.deltas[i], res.prior_deltas[i])
+    assert np.abs(res.rig.deltas[:, stationary]).max() == 0.0
+    assert abs(res.weights[0, res.rig.index("jawOpen")] - 1.0) < 0.05
+    with pytest.raises(InputError, match="unknown blendshape"):
+        build_face_rig(a.generic, a.neutral, a.scans, keep=["nope"])
+    with pytest.raises(InputError, match="unknown scan"):
+        build_face_rig(a.generic, a.neutral, a.scans, weights_init={"zz": {"jawOpen": 1}})
+    with pytest.raises(InputError, match="out of range"):
+        build_face_rig(a.generic, a.neutral, a.scans, stationary=[0, 10**6])
+
+
+def test_combos_are_bases_plus_transferred_corrective(toy):
+    g = toy.rig
+    rng = np.random.default_rng(0)
+    # a corrective where the jaw moves (zero at the translation anchor, which nothing moves)
+    corrective = 0.02 * rng.normal(size=g.neutral.shape) * (np.abs(g.deltas[g.index("jawOpen")]).sum(1, keepdims=True) > 0)
+    combo_shape = g.neutral + g.deltas[g.index("smile_L")] + g.deltas[g.index("jawOpen")] + corrective
+    combos = {"smileJaw": ["smile_L", "jawOpen"]}
+    # onto the generic itself with exact generic mixes as scans: the corrective comes back exactly
+    W = rng.uniform(size=(8, g.n_shapes)) * (rng.uniform(size=(8, g.n_shapes)) < 0.5)
+    scans = g.evaluate(W)
+    res = build_face_rig(g, g.neutral, scans, FaceParams(iterations=1), combos=combos,
+                         combo_shapes={"smileJaw": combo_shape})
+    bases = res.rig.deltas[[res.rig.index("smile_L"), res.rig.index("jawOpen")]].sum(0)
+    assert np.abs(res.combo_deltas[0] - bases - corrective).max() < 1e-8
+    # without a generic combo shape the combo is the sum of its bases
+    res = build_face_rig(g, g.neutral, scans, FaceParams(iterations=0), combos=combos)
+    assert np.allclose(res.combo_deltas[0], res.rig.deltas[[g.index("smile_L"), g.index("jawOpen")]].sum(0))
+    with pytest.raises(InputError, match="unknown blendshape"):
+        build_face_rig(g, g.neutral, scans, combos={"c": ["smile_L", "nope"]})
+
+
+def test_asymmetric_split(toy):
+    g = toy.rig
+    s = split_asymmetric(g, 0.1)
+    assert "jawOpen_L" in s.names and "jawOpen_R" in s.names and "smile_L" in s.names
+    assert "smile_L_L" not in s.names
+    assert np.allclose(s.deltas[s.index("jawOpen_L")] + s.deltas[s.index("jawOpen_R")], g.deltas[g.index("jawOpen")])
+    x = g.neutral[:, 0]
+    wl = split_weights(x, 0.1)
+    assert wl[x > 0.5].min() > 0.99 and wl[x < -0.5].max() < 0.01
+    # an asymmetric jaw (left half only) is fitted by the split rig far better than by the symmetric one
+    jaw = g.deltas[g.index("jawOpen")] * split_weights(x, 0.1)[:, None]
+    scans = g.neutral + np.stack([jaw, 0.5 * jaw + 0.5 * g.deltas[g.index("smile_L")]])
+    sym = build_face_rig(g, g.neutral, scans, FaceParams(iterations=0))
+    asym = build_face_rig(g, g.neutral, scans, FaceParams(iterations=0, split_asymmetric=True, split_width=0.05))
+    assert asym.residuals[-1] < 0.2 * sym.residuals[-1]
+
+
+def test_bad_arrays(toy):
+    g = toy.rig
+    scans = g.evaluate(np.full((2, g.n_shapes), 0.3))
+    bad = scans.copy()
+    bad[1, 3, 0] = np.nan
+    with pytest.raises(InputError, match="non-finite"):
+        build_face_rig(g, g.neutral, bad)
+    with pytest.raises(InputError, match="vertices"):
+        build_face_rig(g, g.neutral, scans[:, :-1])
+    with pytest.raises(InputError, match="no scans"):
+        build_face_rig(g, g.neutral, np.zeros((0, g.n_vertices, 3)))
+    with pytest.raises(InputError):
+        FaceParams(beta=-1.0)

@@ -1,0 +1,55 @@
+import numpy as np
+import pytest
+
+from rigkit.core.errors import InputError
+from rigkit.face.weights import fit_weights
+
+
+@pytest.fixture(scope="module")
+def shapes(ict):
+    return ict.rig.deltas[::3]  # 18 shapes, strongly correlated (jaw, mouth...)
+
+
+def test_recovers_the_weights_of_an_exact_mix(shapes):
+    rng = np.random.default_rng(0)
+    k = len(shapes)
+    W = rng.uniform(0, 1, (5, k)) * (rng.uniform(size=(5, k)) < 0.4)
+    Y = np.tensordot(W, shapes, axes=(1, 0))
+    assert np.abs(fit_weights(shapes, Y) - W).max() < 1e-4  # clarabel interior point
+    assert np.abs(fit_weights(shapes, Y, solver="lsq_linear") - W).max() < 1e-7
+
+
+def test_bounds_sparseness_and_closeness(shapes):
+    k = len(shapes)
+    # 1.5 x one shape: the bound clips that weight at 1; the result satisfies the KKT conditions
+    Y = 1.5 * shapes[2]
+    W = fit_weights(shapes, Y[None])
+    assert np.isclose(W[0, 2], 1.0, atol=1e-6)
+    assert (W >= 0).all() and (W <= 1).all()
+    B = shapes.reshape(k, -1)
+    grad = B @ (W[0] @ B - Y.ravel()) / np.einsum("ij,ij->i", B, B)  # scaled gradient of the fit
+    w = W[0]
+    inner = (w > 1e-6) & (w < 1 - 1e-6)
+    assert np.abs(grad[inner]).max() < 1e-5
+    assert (grad[w <= 1e-6] > -1e-5).all() and (grad[w >= 1 - 1e-6] < 1e-5).all()
+    # sparseness lowers the total weight of a noisy mix; zero sparseness fits it better
+    rng = np.random.default_rng(1)
+    Y = 0.5 * shapes[3] + 0.3 * shapes[7] + 0.01 * rng.normal(size=shapes[0].shape)
+    W0 = fit_weights(shapes, Y[None])
+    W1 = fit_weights(shapes, Y[None], sparseness=0.05)
+    assert W1.sum() < W0.sum()
+    assert np.count_nonzero(W1 > 1e-4) <= np.count_nonzero(W0 > 1e-4)
+    # closeness pulls guessed weights towards the guess, leaves the others alone
+    G = np.full((1, k), np.nan)
+    G[0, 3] = 0.9
+    Wc = fit_weights(shapes, Y[None], closeness=100.0, guesses=G)
+    assert abs(Wc[0, 3] - 0.9) < abs(W0[0, 3] - 0.9) and abs(Wc[0, 3] - 0.9) < 0.01
+
+
+def test_bad_input(shapes):
+    with pytest.raises(InputError):
+        fit_weights(shapes, np.zeros((1, 10, 3)))
+    with pytest.raises(InputError):
+        fit_weights(shapes, shapes[:1], sparseness=0.1, solver="lsq_linear")
+    with pytest.raises(InputError):
+        fit_weights(shapes, shapes[:1], closeness=1.0, guesses=np.zeros((2, 2)))
