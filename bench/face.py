@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from rigkit.face.pipeline import FaceParams, build_face_rig, default_anchors, fit_scans
-from rigkit.face.refine import prior_weights
+from rigkit.face.refine import prior_weights, refine_gradients
 from rigkit.face.synthetic import load_ict, make_synthetic_actor
 from rigkit.face.transfer import GradientOperator
 
@@ -109,8 +109,10 @@ def main():
     t_op = time.perf_counter() - t
     G = (np.einsum("bij,btjk->btik", res.rotations, op.gradients(a.scans) + np.eye(3)) - np.eye(3))
     Dstar = op.gradients(a.neutral + res.prior_deltas)
+    t = time.perf_counter()  # batched solve timed next to the loop (the machine is shared)
+    refine_gradients(res.weights, G, Dstar, params.beta, params.kappa, params.theta, chunk=params.chunk)
+    t_batch = time.perf_counter() - t
     t_loop = loop_baseline(res.weights, G, Dstar, params.beta, params.kappa, params.theta)
-    t_batch = res.times["refine gradients"] / max(res.iterations_run, 1)
     t_pos = res.times["positions"] / max(res.iterations_run, 1)
     print("\n| per iteration | batched (ours) | baseline | ratio |")
     print("|---|---|---|---|")

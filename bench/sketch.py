@@ -2,7 +2,8 @@
 
 Run: .venv/bin/python bench/sketch.py [--repeat 5]
 
-Prints a markdown table (median milliseconds over the repeats) and, as a
+Prints a markdown table (median wall-clock milliseconds over the repeats,
+then the median process CPU time of the same runs) and, as a
 baseline measured in the same run, the same new-part pipeline with the
 report's Botsch-Kobbelt remeshing (3 iterations of gpytoolbox.remesh_botsch)
 in place of the default profile layout: the "ratio" column is
@@ -44,12 +45,19 @@ def capsule(a, b, r, n):
     return resample(P, n)
 
 
-def timed(fn, repeat):
-    out = []
+CPU = {}
+
+
+def timed(fn, repeat, key=None):
+    """Median wall-clock milliseconds (and, under ``key``, median process CPU milliseconds)."""
+    out, cpu = [], []
     for _ in range(repeat):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         fn()
         out.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    if key is not None:
+        CPU[key] = 1000 * statistics.median(cpu)
     return 1000 * statistics.median(out)
 
 
@@ -66,7 +74,7 @@ def main(argv=None):
         for name, shape in (("worm", worm), ("animal", animal)):
             stroke = resample(shape, n)
             m = RiggedModel(params=ours)
-            t_part = timed(lambda: m.add_part(stroke), args.repeat)
+            t_part = timed(lambda: m.add_part(stroke), args.repeat, (n, name, 'part'))
             mb = RiggedModel(params=botsch)
             t_base = timed(lambda: mb.add_part(stroke), max(1, args.repeat // 2))
             p = m.parts[-1]
@@ -78,7 +86,7 @@ def main(argv=None):
                 mc.cut([[400, 50], [400, 550]])
                 mc.undo()
 
-            t_cut = timed(do_cut, args.repeat)
+            t_cut = timed(do_cut, args.repeat, (n, name, 'cut'))
             # merge: a small capsule overlapping the part's top
             mm = RiggedModel()
             mm.add_part(stroke)
@@ -90,7 +98,7 @@ def main(argv=None):
                 mm.merge(1, 0)
                 mm.undo()
 
-            t_merge = timed(do_merge, args.repeat)
+            t_merge = timed(do_merge, args.repeat, (n, name, 'merge'))
             b = p.skeleton.n_bones
             q = axis_angle_quat(np.tile([[0.0, 0.0, 1.0]], (b, 1)), np.full(b, 0.2))
             mp = RiggedModel()
@@ -101,7 +109,15 @@ def main(argv=None):
     print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n, name, nv, nf, b, tp, tb, tc, tm, tpo in rows:
         print(f"| {n} | {name} | {nv} | {nf} | {b} | {tp:.0f} | {tb:.0f} | {tb / tp:.1f}x | {tc:.0f} | {tm:.0f} | {tpo:.2f} |")
-    print("\ntargets: new part < 150 ms at 300 points, cut or merge < 100 ms, pose update < 10 ms")
+    print("\nprocess CPU time (ms, median; less sensitive to other load on a shared machine):\n")
+    print("| stroke points | shape | new part | cut | merge |")
+    print("|---:|---|---:|---:|---:|")
+    for n, name, *_ in rows:
+        print(f"| {n} | {name} | {CPU[(n, name, 'part')]:.0f} | {CPU[(n, name, 'cut')]:.0f} | {CPU[(n, name, 'merge')]:.0f} |")
+    import os
+
+    print(f"\nload average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print("targets: new part < 150 ms at 300 points, cut or merge < 100 ms, pose update < 10 ms")
 
 
 if __name__ == "__main__":

@@ -67,11 +67,11 @@ def test_face_command_writes_the_rig(face_dirs, tmp_path):
     assert stats["params"]["beta"] == 0.05
     assert "pipeline.transfer" in stats["times_s"] and len(stats["scan_residual_rms"]) == 8
     assert (out / "debug" / "iter1" / "jawOpen.obj").is_file()
-    if stats["glb"]:
-        from rigkit.io.gltf import read_glb
+    from rigkit.io.gltf import read_glb
 
-        glb = read_glb(out / "rig.glb")
-        assert glb is not None
+    glb = read_glb(out / "rig.glb")
+    assert list(glb.morph_names) == sorted(names) + ["smileBoth"]  # generic folder order (sorted files)
+    assert np.allclose(glb.morph_deltas[sorted(names).index("jawOpen")], read_mesh(out / "jawOpen.obj").V - glb.V, atol=1e-4)
 
 
 def _expect_error(capsys, argv, *words):

@@ -69,8 +69,9 @@ def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> Chor
         Simple counter-clockwise outline (resampled).
     iterations, rate : int, float
         Laplacian smoothing of node positions and radii along the axis
-        (RigMesh
-        node that would leave the polygon keeps its previous position.
+        (RigMesh's defaults: 10 iterations, rate 0.5). Leaves move too, so
+        the tips of round caps settle onto the axis; a node that ends up
+        outside the polygon keeps its chord centre.
 
     Returns
     -------
@@ -83,10 +84,10 @@ def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> Chor
     he_face = np.tile(np.arange(t), 3)
     d = (he[:, 1] - he[:, 0]) % n
     boundary = (d == 1) | (d == n - 1)
-    key = np.sort(he, axis=1)
-    ck, inv = np.unique(key[~boundary], axis=0, return_inverse=True)
+    key = np.sort(he[~boundary], axis=1)
+    k1, inv = np.unique(key[:, 0] * n + key[:, 1], return_inverse=True)
     inv = inv.ravel()
-    chords = ck
+    chords = np.stack([k1 // n, k1 % n], axis=1)
     c = len(chords)
     chord_faces = he_face[~boundary]  # each chord appears twice (two faces)
     kind = np.bincount(chord_faces, minlength=t)
@@ -137,12 +138,14 @@ def _smooth_axis(P, X, R, E, iterations, rate):
     Avg = Dinv @ A
     X = X.copy()
     R = R.copy()
+    X0 = X.copy()
     for _ in range(iterations):
         Xn = X + rate * (Avg @ X - X)
         Rn = R + rate * (Avg @ R - R)
-        ok = movable & points_in_polygon(Xn, P)
-        X[ok] = Xn[ok]
+        X[movable] = Xn[movable]
         R[movable] = Rn[movable]
+    out = ~points_in_polygon(X, P)  # a node pulled outside (sharp bends) keeps its chord centre
+    X[out] = X0[out]
     return X, R
 
 

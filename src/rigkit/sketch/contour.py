@@ -177,7 +177,8 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
         )
     area = signed_area(P)
     ext = float(np.linalg.norm(P.max(0) - P.min(0)))
-    crossing = len(segments_cross(P)) > 0 if len(P) < 3000 else False
+    # crossings of the drawn polyline (densely drawn strokes: of its resampled version)
+    crossing = len(segments_cross(P if len(P) <= 400 else resample_closed(P, spacing))) > 0
     if abs(area) < 1e-3 * ext * ext and not crossing:
         raise InputError("stroke encloses no area (it is a line or a scribble)", source)
     if area < 0:

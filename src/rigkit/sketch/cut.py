@@ -154,7 +154,9 @@ def cut_part(part, plane: Plane, params, canvas):
     s = (V0 - plane.origin) @ n
     if (s > 0).all() or (s < 0).all():
         return None
-    E = part.mesh.edges
+    from rigkit.sketch.inflate import unique_edges
+
+    E = unique_edges(F0)
     h = float(np.mean(np.linalg.norm(V0[E[:, 0]] - V0[E[:, 1]], axis=1)))
     # the crossing must lie within the stroke's extent (along its line)
     cross = E[(s[E[:, 0]] > 0) != (s[E[:, 1]] > 0)]
@@ -216,9 +218,11 @@ def cut_part(part, plane: Plane, params, canvas):
         Wk = harmonic_fill(Vq, Fq, Wk, patch)
         move = _ring(Fq, patch | loopmask, len(Vq)) if params.smoothing_factor > 0 else patch
         Vq = _smooth(Vq, Fq, move, params.smoothing_factor)
-        mesh = Mesh(Vq, Fq, check_degenerate=False)
-        if not (mesh.is_closed and mesh.is_edge_manifold):
+        from rigkit.sketch.inflate import _closed_manifold
+
+        if not _closed_manifold(Fq, len(Vq)):
             raise InputError("the cut did not give closed pieces; move the cut slightly", "cut stroke")
+        mesh = Mesh(Vq, Fq, check_degenerate=False)
         skel = Skeleton(C, BE)
         pieces.append(Part(mesh=mesh, skeleton=skel, W=Wk, outline=None, view=part.view))
     return tuple(pieces)

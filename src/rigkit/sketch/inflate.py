@@ -103,7 +103,7 @@ def _uniform_average(F, n):
 class HeightField:
     """The generalised-cylinder profile ``h(p) = sqrt(d (2R - d))`` of an outline.
 
-    ``d`` is the exact distance to the outline (the 6 nearest segments, found
+    ``d`` is the exact distance to the outline (the 4 nearest segments, found
     with a k-d tree on segment midpoints, are tested exactly) and ``R`` is the
     axis radius interpolated by inverse squared distance from the 4 nearest
     axis nodes, clamped below by ``d``.
@@ -117,7 +117,7 @@ class HeightField:
         self.axis_tree = cKDTree(axis.X)
         self.R = axis.R
         self.X = axis.X
-        self.kseg = min(6, len(P))
+        self.kseg = min(4, len(P))
         self.kax = min(4, len(axis.X))
 
     def candidates(self, Q):
@@ -286,3 +286,13 @@ def _closed_manifold(F, n) -> bool:
     if len(u) != len(key):
         return False
     return bool(np.isin(rev, u).all())
+
+
+def unique_edges(F) -> np.ndarray:
+    """Undirected edges (e, 2), each once (1-D integer keys: much faster than ``np.unique(axis=0)``)."""
+    F = np.asarray(F, dtype=np.int64)
+    n = int(F.max()) + 1
+    he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    he.sort(axis=1)
+    k = np.unique(he[:, 0] * n + he[:, 1])
+    return np.stack([k // n, k % n], axis=1)

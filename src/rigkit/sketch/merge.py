@@ -39,10 +39,23 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     A, B = target, part
     CA, CB = A.skeleton.C, B.skeleton.C + shift
     VB = B.mesh.V + shift
-    # touching test before snapping (the user's placement)
-    inter = _manifold(A.mesh.V, A.mesh.F) ^ _manifold(VB, B.mesh.F)
-    if inter.is_empty() or inter.volume() <= 1e-12 * A.mesh.bbox_diagonal ** 3:
-        raise InputError("the parts do not touch; move one onto the other before merging", "merge")
+    bA, bB = A.skeleton.n_bones, B.skeleton.n_bones
+    WA = np.hstack([A.W, np.zeros((A.mesh.n_vertices, bB))])
+    WB = np.hstack([np.zeros((B.mesh.n_vertices, bA)), B.W])
+    # touching test at the user's placement: the surfaces come within an edge length
+    from rigkit.sketch.inflate import unique_edges
+
+    def mean_edge(V, F):
+        E = unique_edges(F)
+        return float(np.mean(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)))
+
+    gap = float(cKDTree(A.mesh.V).query(VB, k=1)[0].min())
+    if gap > max(mean_edge(A.mesh.V, A.mesh.F), mean_edge(VB, B.mesh.F)):
+        raise InputError(
+            f"the parts do not touch (closest gap {gap:.3g}); move one onto the other before merging", "merge"
+        )
+    mA = _manifold(A.mesh.V, A.mesh.F, WA)
+    mB = _manifold(VB, B.mesh.F, WB)
     # snap joints
     jb = snap.get("joint")
     ka = snap.get("target_joint")
@@ -60,10 +73,7 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     move = CA[ka] - CB[jb]
     CB = CB + move
     VB = VB + move
-    bA, bB = A.skeleton.n_bones, B.skeleton.n_bones
-    WA = np.hstack([A.W, np.zeros((A.mesh.n_vertices, bB))])
-    WB = np.hstack([np.zeros((B.mesh.n_vertices, bA)), B.W])
-    U = _manifold(A.mesh.V, A.mesh.F, WA) + _manifold(VB, B.mesh.F, WB)
+    U = mA + mB.translate(tuple(float(x) for x in move))
     if U.num_vert() == 0 or len(U.decompose()) != 1:
         raise InputError("the snapped parts do not overlap; move one onto the other before merging", "merge")
     out = U.to_mesh64()
@@ -71,15 +81,17 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     V, W = X[:, :3].copy(), X[:, 3:].copy()
     F = np.asarray(out.tri_verts, dtype=np.int64)
     # property vertices that share a position (along the seam) are one vertex; average their weights
-    _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)
-    inv = inv.ravel()
-    if len(first) < len(V):
-        cnt = np.bincount(inv)
-        Wm = np.zeros((len(first), W.shape[1]))
-        np.add.at(Wm, inv, W)
-        W = Wm / cnt[:, None]
-        V = V[first]
-        F = inv[F]
+    mf = np.asarray(out.merge_from_vert, dtype=np.int64)
+    mt = np.asarray(out.merge_to_vert, dtype=np.int64)
+    if len(mf):
+        to = np.arange(len(V))
+        to[mf] = mt
+        W[mt] = 0.5 * (W[mt] + W[mf])
+        keep = np.ones(len(V), bool)
+        keep[mf] = False
+        newid = np.cumsum(keep) - 1
+        F = newid[to[F]]
+        V, W = V[keep], W[keep]
     W = np.clip(W, 0, None)
     W /= np.maximum(W.sum(axis=1, keepdims=True), 1e-300)
     # seam = vertices that are in neither input
@@ -106,7 +118,9 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
         reach = 2.0 * np.max(Ds.min(axis=1))
         near |= set(np.flatnonzero(Ds.min(axis=0) <= reach).tolist())
     W = local_heat(V, F, W, region, C, BE, sorted(near))
-    mesh = Mesh(V, F, check_degenerate=False)
-    if not (mesh.is_closed and mesh.is_edge_manifold):
+    from rigkit.sketch.inflate import _closed_manifold
+
+    if not _closed_manifold(F, len(V)):
         raise InputError("the merge did not give a closed manifold mesh; move the part slightly", "merge")
+    mesh = Mesh(V, F, check_degenerate=False)
     return Part(mesh=mesh, skeleton=skel, W=W, outline=None, view=A.view)

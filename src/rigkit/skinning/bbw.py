@@ -21,6 +21,9 @@ It agrees with ``igl.bbw`` to solver tolerance and is faster (see
 
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
 import time
 
 import numpy as np
@@ -68,6 +71,25 @@ class _Stages:
 
 
 # --------------------------------------------------------------------------- domain
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Silence C-level writes to stdout (TetGen prints even with switch Q)."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # no real stdout (e.g. captured)
+        yield
+        return
+    sys.stdout.flush()
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), fd)
+            yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+
+
 def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | None = None):
     """Control points along the bones that lie inside the mesh.
 
@@ -191,8 +213,9 @@ def tetrahedralize_with_bones(mesh: Mesh, skeleton: Skeleton, *, samples_per_bon
     VV = np.vstack([mesh.V, P])
     switches = "pYQ" if tet_quality is None else f"pq{float(tet_quality):g}YQ"
     try:
-        gen = tetgen.TetGen(VV, mesh.F.astype(np.int32))
-        TV, TT = gen.tetrahedralize(switches=switches)[:2]
+        with _quiet_stdout():
+            gen = tetgen.TetGen(VV, mesh.F.astype(np.int32))
+            TV, TT = gen.tetrahedralize(switches=switches)[:2]
     except RuntimeError as exc:  # TetGen refuses e.g. self-intersecting surfaces
         raise InputError(f"TetGen could not tetrahedralise the surface ({exc}); is it self-intersecting?", mesh.source) from None
     TV = np.asarray(TV, dtype=np.float64)
@@ -255,15 +278,16 @@ class _Reduced:
 
     def factor(self, idx: np.ndarray):
         """Factor of ``Q[idx][:, idx]``; returns a callable solving with it."""
-        Qs = self.Q[idx][:, idx]
         if self.rank is None:
-            f = factorize(Qs, what="biharmonic system")
+            f = factorize(self.Q[idx][:, idx], what="biharmonic system")
             return f.solve
         from sksparse.cholmod import analyze
 
-        # Order by the full matrix's AMD permutation: no new ordering per system.
+        # Order by the full matrix's fill-reducing permutation, so no new
+        # ordering is computed per system; CHOLMOD only does the numeric work.
         order = np.argsort(self.rank[idx], kind="stable")
-        Qp = Qs[order][:, order].tocsc()
+        sub = idx[order]
+        Qp = self.Q[sub][:, sub].tocsc()
         fac = analyze(Qp, ordering_method="natural")
         fac.cholesky_inplace(Qp)
         inv = np.empty_like(order)
@@ -281,31 +305,43 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
     box are fixed at the violated bound; each step solves the free block
     exactly, then frees fixed variables whose multiplier has the wrong sign
-    and fixes free variables outside the box. Stops when both are within
-    ``tol`` (multipliers scaled by the diagonal of ``Q``).
+    and fixes free variables outside the box, all at once. A first phase
+    uses a loose tolerance (1e-4), which settles the bulk of the active set
+    in fewer, cheaper steps; the second phase runs to ``tol`` (bound
+    violations, and multipliers scaled by the diagonal of ``Q``).
+
+    Returns
+    -------
+    x : the minimiser, clipped to the box
+    iterations : int
+    converged : bool
     """
     Q = red.Q
     dg = Q.diagonal()
-    x = x0.copy()
-    Alo, Ahi = x < lo, x > hi
-    it = 0
-    for it in range(1, max_iter + 1):
-        I = np.flatnonzero(~(Alo | Ahi))
-        x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
-        if I.size:
-            r = f[I] - Q[I] @ x
-            x[I] = red.factor(I)(r)
-        g = (Q @ x - f) / dg
-        free = ~(Alo | Ahi)
-        add_lo = free & (x < lo - tol)
-        add_hi = free & (x > hi + tol)
-        rel_lo = Alo & (g < -tol)
-        rel_hi = Ahi & (g > tol)
-        if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
-            return np.clip(x, lo, hi), it, True
-        Alo = (Alo & ~rel_lo) | add_lo
-        Ahi = (Ahi & ~rel_hi) | add_hi
-    return np.clip(x, lo, hi), it, False
+    Alo, Ahi = x0 < lo, x0 > hi
+    x = x0
+    total = 0
+    converged = False
+    for phase_tol in (max(tol, 1e-4), tol):
+        converged = False
+        while total < max_iter:
+            total += 1
+            fixed = Alo | Ahi
+            I = np.flatnonzero(~fixed)
+            x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
+            if I.size:
+                x[I] = red.factor(I)(f[I] - (Q @ x)[I])
+            g = (Q @ x - f) / dg
+            add_lo = ~fixed & (x < lo - phase_tol)
+            add_hi = ~fixed & (x > hi + phase_tol)
+            rel_lo = Alo & (g < -phase_tol)
+            rel_hi = Ahi & (g > phase_tol)
+            if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
+                converged = True
+                break
+            Alo = (Alo & ~rel_lo) | add_lo
+            Ahi = (Ahi & ~rel_hi) | add_hi
+    return np.clip(x, lo, hi), total, converged
 
 
 def bbw_solve(TV: np.ndarray, TT: np.ndarray, b: np.ndarray, bc: np.ndarray, *, tol: float = 1e-7, max_iter: int = 200, progress=None):
