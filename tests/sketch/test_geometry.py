@@ -75,3 +75,29 @@ def test_figure_eight_outline_is_repaired():
     assert o.repaired == "self-intersections"
     assert len(segments_cross(o.P)) == 0
     assert abs(signed_area(o.P)) > 0.9 * 2 * abs(signed_area(P[:100]))  # both lobes kept
+
+
+def test_self_intersection_check_finds_overlaps():
+    from rigkit.sketch.metrics import self_intersections
+    from tests.sketch.conftest import built_model
+
+    m = built_model("star").parts[0].mesh
+    V, F = m.V, m.F
+    assert len(self_intersections(V, F)) == 0
+    V2 = np.vstack([V, V + np.array([0.05, 0.0, 0.0])])
+    F2 = np.vstack([F, F + len(V)])
+    assert len(self_intersections(V2, F2)) > 10
+
+
+def test_part_drawn_in_a_side_view_faces_that_camera():
+    from rigkit.sketch.model import RiggedModel
+    from tests.sketch.conftest import capsule_stroke
+
+    m = RiggedModel((800, 600))
+    m.add_part(capsule_stroke((200, 300), (600, 300), 50), view={"yaw": 90})
+    V = m.parts[0].mesh.V
+    # yaw 90: camera right = world -z, so the capsule's length runs along z and its depth along x
+    ext = np.ptp(V, axis=0)
+    assert ext[2] > 0.9 and ext[0] < 0.3 and abs(ext[0] - ext[1]) < 0.05
+    C = m.parts[0].skeleton.C
+    assert np.abs(C[:, 0]).max() < 1e-9

@@ -139,3 +139,29 @@ def test_to_dict_is_json(two_parts):
     s = json.dumps(d)
     assert len(d["parts"]) == 2 and "W" in d["parts"][0]
     assert json.loads(s)["parts"][1]["BE"] == two_parts.parts[1].skeleton.BE.tolist()
+
+
+def test_skeleton_editing_keeps_a_valid_rig():
+    from tests.sketch.test_cut_merge import check_part
+
+    m = RiggedModel((800, 600))
+    m.add_part(capsule_stroke((150, 300), (650, 300), 45))
+    sk0 = m.parts[0].skeleton
+    b0 = sk0.n_bones
+    a, c = sk0.BE[0]
+    m.split_bone(0, t=0.3)
+    sk = m.parts[0].skeleton
+    assert sk.n_bones == b0 + 1
+    np.testing.assert_allclose(sk.C[-1], sk0.C[a] + 0.3 * (sk0.C[c] - sk0.C[a]), atol=1e-12)
+    check_part(m.parts[0])
+    m.collapse_bone(0)
+    assert m.parts[0].skeleton.n_bones == b0
+    check_part(m.parts[0])
+    j = int(m.parts[0].skeleton.BE[0, 1])
+    old = m.parts[0].skeleton.C[j].copy()
+    x, y = old[0] * 400 + 400, 300 - old[1] * 400  # the joint's canvas position (front view)
+    dx = 20.0 if x < 400 else -20.0  # 20 px towards the middle, 10 px down
+    m.move_joint(j, [x + dx, y + 10])
+    np.testing.assert_allclose(m.parts[0].skeleton.C[j], old + [dx / 400, -0.025, 0.0], atol=1e-12)
+    check_part(m.parts[0])
+    assert [op["op"] for op in m.operations] == ["add_part", "split_bone", "collapse_bone", "move_joint"]

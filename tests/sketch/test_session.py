@@ -79,3 +79,15 @@ def test_command_bad_input(tmp_path, capsys):
     assert main(["sketch", str(bad), "-o", str(out), "--quiet"]) == 2
     assert "version" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_two_part_glb_validates(tmp_path, gltf_validate):
+    from tests.sketch.conftest import stroke_of
+
+    m = RiggedModel((800, 600))
+    m.add_part(stroke_of("worm"))
+    m.cut([[400, 100], [400, 500]])  # keep both: two parts, two skeleton trees
+    assert len(m.parts) == 2
+    path = tmp_path / "two.glb"
+    m.to_glb(path)
+    assert gltf_validate(path)["numErrors"] == 0

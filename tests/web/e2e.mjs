@@ -83,8 +83,14 @@ async function drawStroke(pts) {
   const [ox, oy] = await origin();
   await page.mouse.move(ox + pts[0][0], oy + pts[0][1]);
   await page.mouse.down();
-  for (const p of pts.slice(1)) await page.mouse.move(ox + p[0], oy + p[1]);
+  // real input events, dispatched back to back: the browser coalesces the
+  // moves between frames and the page reads them all (getCoalescedEvents),
+  // as it does for a fast pen; awaiting each move would wait for a software-
+  // composited frame per point
+  await Promise.all(pts.slice(1).map((p) => page.mouse.move(ox + p[0], oy + p[1])));
+  const got = await H(() => window.rigkit.strokeLength());
   await page.mouse.up();
+  return got;
 }
 async function drag(from, to, steps = 12) {
   await page.mouse.move(from[0], from[1]);

@@ -66,7 +66,7 @@ async function api(path, { method = 'GET', json, body, label } = {}) {
 const canvas = $('view3d');
 const overlay = $('overlay');
 const octx = overlay.getContext('2d');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
 renderer.setPixelRatio(1);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x262b31);
@@ -364,17 +364,27 @@ function pointerPx(e) {
   const r = canvas.getBoundingClientRect();
   return [e.clientX - r.left, e.clientY - r.top];
 }
-function drawOverlay() {
-  octx.clearRect(0, 0, overlay.width, overlay.height);
-  if (!stroke || stroke.length < 2) return;
+// The stroke is drawn incrementally (only the new segments), which keeps the
+// repainted area, and so the compositing work per pointer event, small.
+let drawnUpTo = 0;
+function drawOverlay(final = false) {
+  if (final || !stroke) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; return; }
   octx.strokeStyle = mode === 'cut' ? '#ff6b6b' : '#7fd4ff';
   octx.lineWidth = 2;
+  octx.lineCap = 'round';
+  if (mode === 'cut') { // a straight line from the press point
+    const a = stroke[0], b = stroke[stroke.length - 1];
+    octx.clearRect(0, 0, overlay.width, overlay.height);
+    octx.beginPath(); octx.moveTo(a[0], a[1]); octx.lineTo(b[0], b[1]); octx.stroke();
+    return;
+  }
+  if (stroke.length < 2 || drawnUpTo >= stroke.length - 1) return;
   octx.beginPath();
-  const pts = mode === 'cut' ? [stroke[0], stroke[stroke.length - 1]] : stroke;
-  octx.moveTo(pts[0][0], pts[0][1]);
-  for (const p of pts.slice(1)) octx.lineTo(p[0], p[1]);
-  if (mode === 'draw') octx.closePath();
+  const start = Math.max(drawnUpTo, 0);
+  octx.moveTo(stroke[start][0], stroke[start][1]);
+  for (let i = start + 1; i < stroke.length; i++) octx.lineTo(stroke[i][0], stroke[i][1]);
   octx.stroke();
+  drawnUpTo = stroke.length - 1;
 }
 function nearestJoint(px, maxDist = 14) {
   let best = -1, bd = maxDist;
@@ -419,11 +429,12 @@ function partJoints(part) {
 }
 
 canvas.addEventListener('pointerdown', (e) => {
-  if (e.button !== 0 || mode === 'view' || hooks.busy) return;
+  console.log('down', e.button, mode, hooks.busy); if (e.button !== 0 || mode === 'view' || hooks.busy) return;
   const px = pointerPx(e);
   canvas.setPointerCapture(e.pointerId);
   if (mode === 'draw' || mode === 'cut') {
     stroke = [px];
+    drawOverlay(true);
   } else if (mode === 'pose') {
     const j = nearestJoint(px);
     const b = M.tree ? M.tree.bones.findIndex((be) => be[1] === j) : -1;
@@ -433,7 +444,7 @@ canvas.addEventListener('pointerdown', (e) => {
     if (j >= 0) dragJoint = { joint: j, pos: M.C[j].clone(), moved: false };
     else { M.selectedBone = nearestBone(px); updateHeatmap(); updateUi(); requestRender(); }
   } else if (mode === 'merge') {
-    const part = pickPart(px);
+    const part = pickPart(px); console.log('merge pick', part, px, M.state.parts.length);
     if (part >= 0 && M.state.parts.length > 1) {
       dragMerge = { part, start: pixelToWorld(px[0], px[1]), offset: new THREE.Vector3(), joints: partJoints(part), snap: null };
       dragUniforms.dragPart.value = part;
@@ -459,6 +470,7 @@ canvas.addEventListener('pointerup', async (e) => {
   if (e.button !== 0) return;
   if (stroke) {
     const pts = stroke; stroke = null;
+    hooks.lastStroke = pts.length;
     const t0 = performance.now();
     if (mode === 'draw') {
       if (pts.length >= 3) await runOp({ op: 'add_part', stroke: pts.map(roundPt), view: currentView() }, 'Adding part', t0, pts.length);
@@ -466,7 +478,7 @@ canvas.addEventListener('pointerup', async (e) => {
       const a = pts[0], b = pts[pts.length - 1];
       if (Math.hypot(b[0] - a[0], b[1] - a[1]) > 4) await runOp({ op: 'cut', stroke: [roundPt(a), roundPt(b)], view: currentView() }, 'Cutting', t0, 2);
     }
-    drawOverlay();
+    drawOverlay(true);
   } else if (dragPose) {
     dragPose = null;
     await runOp({ op: 'pose', rotations: M.quats }, 'Posing', performance.now(), 0, { keepView: true });
@@ -677,8 +689,9 @@ Object.assign(hooks, {
     return Array.from(out);
   },
   partJoints,
+  strokeLength: () => (stroke ? stroke.length : 0),
   selectedBone: () => M.selectedBone,
-  snapPreview: () => (dragMerge && dragMerge.snap ? { visible: snapMarker.visible, joint: dragMerge.snap.joint, target: dragMerge.snap.target } : null),
+  snapPreview: () => (dragMerge ? { part: dragMerge.part, visible: snapMarker.visible, joint: dragMerge.snap?.joint ?? null, target: dragMerge.snap?.target ?? null } : null),
   selectBone(b) { M.selectedBone = b; updateHeatmap(); updateUi(); requestRender(); },
 });
 

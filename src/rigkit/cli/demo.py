@@ -6,6 +6,7 @@ demo doubles as a tour: the commands it runs are printed and can be copied.
 
 from __future__ import annotations
 
+import runpy
 import shlex
 import time
 from pathlib import Path
@@ -40,7 +41,21 @@ def steps(out: Path) -> list[tuple[str, list[str]]]:
             ["sketch", str(session), "-o", f"{out}/sketch.glb", "--png", f"{out}/sketch.png",
              "--json", f"{out}/sketch.json"],
         ))
+    if (Path(__file__).parent / "face.py").exists() and (ex / "face" / "make_toy.py").exists():
+        face = out / "face"
+        s.append((
+            "personalised facial rig from a toy generic rig, an actor and 8 scans",
+            ["face", "--generic", f"{face}/input/generic", "--target", f"{face}/input/actor.obj",
+             "--samples", f"{face}/input/scans", "-o", f"{face}/rig", "--json", f"{face}/stats.json"],
+        ))
     return s
+
+
+def prepare(out: Path) -> None:
+    """Inputs that are generated rather than stored: the toy face rig and its scans."""
+    maker = EXAMPLES / "face" / "make_toy.py"
+    if maker.exists():
+        runpy.run_path(str(maker))["main"](out / "face" / "input")
 
 
 def register(sub):
@@ -54,6 +69,7 @@ def run(args) -> int:
 
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
+    prepare(out)
     for title, argv in steps(out):
         if args.quiet:
             argv = argv + ["--quiet"]

@@ -111,6 +111,12 @@ class SyntheticActor:
     translations: np.ndarray
     holdout_scans: np.ndarray
     holdout_weights: np.ndarray
+    requested: np.ndarray | None = None
+
+    @property
+    def observed(self) -> np.ndarray:
+        """Shapes active in some fitting scan (bool, (k,)); the others cannot be refined."""
+        return (self.weights > 0).any(axis=0)
 
 
 def _smooth_field(V, rng, n_centres, sigma, dim):
@@ -120,11 +126,67 @@ def _smooth_field(V, rng, n_centres, sigma, dim):
     return f / (np.abs(f).max() or 1.0)
 
 
+
+def expression_units(names) -> list[list[int]]:
+    """Group blendshapes into the units an actor performs: ``X_L``/``X_R`` pairs and single shapes.
+
+    Returns lists of shape indices, in the order of first appearance.
+    """
+    names = list(names)
+    units, seen = [], {}
+    for i, nm in enumerate(names):
+        base = nm[:-2] if nm.endswith(("_L", "_R")) else nm
+        other = base + ("_R" if nm.endswith("_L") else "_L") if base != nm else None
+        if base != nm and other in names:
+            if base in seen:
+                units[seen[base]].append(i)
+                continue
+            seen[base] = len(units)
+        units.append([i])
+    return units
+
+
+def _expression_weights(units, k, n_scans, total, active, weight_range, one_sided, rng):
+    """Weights of scans that each perform one or two expression units (see :func:`make_synthetic_actor`)."""
+    W = np.zeros((total, k))
+    lo, hi = weight_range
+    cover = rng.permutation(len(units))
+    for j in range(total):
+        chosen = [units[u] for u in cover[j::n_scans]] if j < n_scans else []
+        if not chosen or (rng.uniform() < 0.3 and sum(map(len, chosen)) < active):
+            chosen.append(units[rng.integers(len(units))])  # a second unit, or a random one (held back)
+        picked = []
+        for unit in chosen:
+            if len(unit) == 2 and rng.uniform() < one_sided:
+                unit = [unit[rng.integers(2)]]  # a one-sided expression (a wink, half a smile)
+            if len(picked) + len(unit) <= active or not picked:
+                picked.append(unit)
+        for unit in picked:
+            w = rng.uniform(lo, hi)
+            W[j, unit] = w * rng.uniform(0.85, 1.0, size=len(unit)) if len(unit) > 1 else w
+    return W
+
+
+def _mix_weights(k, n_scans, total, active, rng):
+    """Random mixes of ``active`` shapes at weights in [0.2, 1] (the earlier, harder set-up)."""
+    W = np.zeros((total, k))
+    cover = rng.permutation(k)
+    for j in range(total):
+        idx = rng.choice(k, min(active, k), replace=False)
+        if j < n_scans:  # make sure every shape shows up in a fitting scan
+            lo = (j * active) % k
+            forced = cover[lo: lo + active] if j * active < k else []
+            idx = np.unique(np.concatenate([forced, idx]).astype(int))[: max(active, len(forced))]
+        W[j, idx] = rng.uniform(0.2, 1.0, size=len(idx))
+    return W
+
+
 def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, n_holdout: int = 6,
-                         identity_scale: float = 1.0, change: float = 0.3, active: int = 8,
+                         identity_scale: float = 1.0, change: float = 0.3, active: int = 4,
+                         kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2,
                          rotation_deg: float = 10.0, translation: float = 0.05, noise: float = 1e-4,
                          ) -> SyntheticActor:
-    """Synthesise an actor from a generic model.
+    """Synthesise an actor from a generic model: identity, true blendshapes and scans.
 
     Parameters
     ----------
@@ -135,29 +197,65 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     n_scans, n_holdout : int
         Scans for fitting, and extra scans held back for evaluation.
     identity_scale : float
-        Standard deviation of the identity weights (ICT's sampler uses 1).
+        Standard deviation of the identity weights. 1 is ICT's own sampler
+        (N(0, 1) per mode; ICT's modes are 1-sigma offsets), i.e. a typical
+        member of ICT's population, not a scaled-down one.
     change : float
         Size of the actor-specific changes relative to each transferred shape.
     active : int
-        Blendshapes active in each scan (weights uniform in [0.2, 1]).
+        Most blendshapes active in one scan.
+    kind : {"expressions", "mixes"}
+        ``expressions`` (default, the realistic set-up): every scan performs
+        one expression unit (a ``X_L``/``X_R`` pair, or a single shape), with
+        probability 0.3 a second one, at most ``active`` shapes in all; a pair
+        is performed on one side only with probability ``one_sided``. Every
+        unit is performed in some fitting scan when there are enough scans
+        (units are dealt out in a random order). ``mixes``: random mixes of
+        exactly ``active`` shapes at weights in [0.2, 1] (the earlier set-up;
+        far harder, and unlike a capture session).
+    weight_range : (float, float)
+        Range of an expression's weight (``expressions``); the two halves of
+        a pair differ by up to 15 %.
+    one_sided : float
+        Probability that a pair is performed on one side only.
     rotation_deg, translation : float
         Largest head rotation (degrees) and translation (fraction of the bounding-box diagonal).
     noise : float
         Gaussian noise standard deviation, fraction of the bounding-box diagonal.
 
+    Returns
+    -------
+    SyntheticActor
+        With ``requested`` the weights the actor was asked for (1 for the
+        performed shapes, 0 for the others): the initial guesses a capture
+        session provides.
+
     Notes
     -----
-    True shape ``i`` is ``T_i + C_i`` with ``T_i`` the generic shape
-    transferred onto the actor and ``C_i = T_i a_i + |T_i| u_i`` (``a_i``,
-    ``u_i`` smooth random scalar and vector fields), made orthogonal to ``T_i``
-    and scaled to ``||C_i|| = change ||T_i||``, so the changes stay where the
-    shape acts and are not a mere rescaling of it (which no scan can tell
-    apart from a change of weight). Every shape is active in at least one fitting scan
-    when ``n_scans * active >= k``.
+    Why this set-up. Per-actor sample scans (Example-Based Facial Rigging,
+    the thesis) are a capture session: the actor is asked for one expression
+    per scan (a smile, a brow raise, a wink, a jaw opening, sometimes two at
+    once), so few blendshapes are active per scan, at strong weights, and the
+    operator knows which ones. The identity is drawn as ICT draws it; across
+    ICT's population the transferred shapes differ from the generic ones by
+    only a few per cent (``bench/face.py`` prints it). The actor-specific
+    expression changes are what a per-actor rig is for: true shape ``i`` is
+    ``T_i + C_i`` with ``T_i`` the generic shape transferred onto the actor and
+    ``C_i = T_i a_i + |T_i| u_i`` (``a_i``, ``u_i`` smooth random scalar and
+    vector fields with a length scale of 15 % of the head), so each change is
+    smooth and lives where the shape moves (``|T_i|`` per vertex). ``C_i`` is
+    made orthogonal to ``T_i`` and scaled to ``||C_i|| = change ||T_i||``: a
+    pure rescaling of a shape cannot be told apart from a change of its weight
+    in any scan, so it is left out of the truth.
+
+    The random draws are made in the same order for both kinds, so the
+    identity and the true shapes of a seed do not depend on ``kind``.
     """
+    if kind not in ("expressions", "mixes"):
+        raise InputError(f"unknown synthetic scan kind {kind!r}; use expressions or mixes")
     rng = np.random.default_rng(seed)
     g = model.rig
-    k, n = g.n_shapes, g.n_vertices
+    k = g.n_shapes
     nid = len(model.identity_deltas)
     N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
     from rigkit.face.pipeline import default_anchors
@@ -177,15 +275,11 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
             c *= change * np.sqrt(tt) / (np.linalg.norm(c) or 1.0)
         true[i] = T[i] + c
     total = n_scans + n_holdout
-    W = np.zeros((total, k))
-    cover = rng.permutation(k)
-    for j in range(total):
-        idx = rng.choice(k, min(active, k), replace=False)
-        if j < n_scans:  # make sure every shape shows up in a fitting scan
-            lo = (j * active) % k
-            forced = cover[lo: lo + active] if j * active < k else []
-            idx = np.unique(np.concatenate([forced, idx]).astype(int))[: max(active, len(forced))]
-        W[j, idx] = rng.uniform(0.2, 1.0, size=len(idx))
+    if kind == "mixes":
+        W = _mix_weights(k, n_scans, total, active, rng)
+    else:
+        W = _expression_weights(expression_units(g.names), k, n_scans, total, max(int(active), 1),
+                                weight_range, one_sided, rng)
     poses = N + np.tensordot(W, true, axes=(1, 0))
     Rm = Rotation.from_rotvec(
         rng.normal(size=(total, 3)) / np.sqrt(3) * np.deg2rad(rotation_deg) * rng.uniform(0, 1, (total, 1))
@@ -193,4 +287,43 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     tm = rng.uniform(-1, 1, (total, 3)) * translation * diag
     scans = np.einsum("bij,bnj->bni", Rm, poses) + tm[:, None] + rng.normal(scale=noise * diag, size=poses.shape)
     return SyntheticActor(g, model.rigid, N, true, scans[:n_scans], W[:n_scans], Rm[:n_scans], tm[:n_scans],
-                          scans[n_scans:], W[n_scans:])
+                          scans[n_scans:], W[n_scans:], requested=(W[:n_scans] > 0).astype(float))
+
+
+def naive_copy(generic: BlendshapeRig, neutral) -> np.ndarray:
+    """The generic offsets copied onto an actor, turned into the actor's frame (rotation of the best similarity)."""
+    from rigkit.face.align import procrustes
+
+    R, _, _ = procrustes(generic.neutral, np.asarray(neutral, dtype=np.float64), scale=True)
+    return generic.deltas @ R.T
+
+
+def moving_vertices(deltas, threshold: float = 0.01) -> np.ndarray:
+    """Vertices some shape moves by more than ``threshold`` times that shape's largest offset."""
+    nrm = np.linalg.norm(np.asarray(deltas), axis=2)  # (k, n)
+    return np.nonzero((nrm > threshold * nrm.max(axis=1, keepdims=True)).any(axis=0))[0]
+
+
+def blendshape_error(estimate, true, shapes=None, vertices=None) -> float:
+    """Relative blendshape error ``sqrt(sum_i ||B_i - B*_i||^2 / sum_i ||B*_i||^2)``.
+
+    Parameters
+    ----------
+    estimate, true : (k, n, 3) float arrays
+        Estimated and true offsets, both in the actor's frame.
+    shapes : int or bool array, optional
+        Shapes to include (default all), e.g. those active in some scan.
+    vertices : int array, optional
+        Vertices to include (default :func:`moving_vertices` of ``true``: the
+        face, not the back of the head that no shape moves).
+
+    Notes
+    -----
+    The ratio of norms, not of squared norms (which would make "half" easier).
+    """
+    E, T = np.asarray(estimate, dtype=np.float64), np.asarray(true, dtype=np.float64)
+    if shapes is not None:
+        E, T = E[shapes], T[shapes]
+    v = moving_vertices(true) if vertices is None else vertices
+    den = float(np.sum(T[:, v] ** 2))
+    return float(np.sqrt(np.sum((E[:, v] - T[:, v]) ** 2) / den)) if den > 0 else 0.0

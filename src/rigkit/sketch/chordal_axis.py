@@ -60,7 +60,7 @@ def constrained_delaunay(P: np.ndarray) -> np.ndarray:
     return F
 
 
-def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> ChordalAxis:
+def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5, radius: str = "distance") -> ChordalAxis:
     """Chordal axis of the counter-clockwise simple polygon ``P``.
 
     Parameters
@@ -72,6 +72,10 @@ def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> Chor
         (RigMesh's defaults: 10 iterations, rate 0.5). Leaves move too, so
         the tips of round caps settle onto the axis; a node that ends up
         outside the polygon keeps its chord centre.
+    radius : {"distance", "chord"}
+        Node radius: the distance to the outline after smoothing (default),
+        or the smoothed half chord length (RigMesh's definition; noisier in
+        wide regions, where chords are oblique).
 
     Returns
     -------
@@ -124,6 +128,8 @@ def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5) -> Chor
         R = np.array([np.min(np.linalg.norm(P - X[0], axis=1))])
         E = np.zeros((0, 2), np.int64)
     X, R = _smooth_axis(P, X, R, E, iterations, rate)
+    if radius == "distance":  # the inscribed radius at the (smoothed) node: smoother than half chords
+        R = np.maximum(distance_to_polygon(X, P), 1e-9 * np.ptp(P, axis=0).max())
     return ChordalAxis(P=P, T=T, kind=kind, X=X, R=R, E=E.astype(np.int64), chords=chords)
 
 

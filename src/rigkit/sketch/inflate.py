@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
-from rigkit.sketch.chordal_axis import ChordalAxis, distance_to_polygon
+from rigkit.sketch.chordal_axis import ChordalAxis
 
 
 @dataclass(frozen=True)
@@ -40,14 +40,21 @@ class InflateParams:
         Topological Laplacian smoothing iterations of the heights (10).
     laplacian_rate : float
         Step of each smoothing iteration (0.5).
+    height_smoothing : int
+        Taubin (lambda|mu) smoothing iterations on the heights alone (the
+        smoothing factor, 5), away from the rim: removes the crease the
+        distance field has along the medial axis without flattening the
+        profile; the silhouette does not move.
     remesh_iterations : int
-        Isotropic remeshing iterations (3).
+        Botsch-Kobbelt remeshing iterations after the profile layout (0: off;
+        ``SketchParams(remesher="botsch")`` passes the report's 3).
     remesh_length : float
         Target edge length of the remeshing (10 px).
     """
 
     laplacian_iterations: int = 10
     laplacian_rate: float = 0.5
+    height_smoothing: int = 5
     remesh_iterations: int = 0
     remesh_length: float = 10.0
 
@@ -255,6 +262,14 @@ def inflate(axis: ChordalAxis, spacing: float, params: InflateParams = InflatePa
             W2 = V2
     V2 = W2
     V2, h = relax_sheet(V2, F, nb, height, params.laplacian_iterations, params.laplacian_rate)
+    if params.height_smoothing > 0:  # smooth the crease of the distance field along the medial axis
+        Avg = _uniform_average(F, n)
+        inner = np.zeros(n, bool)
+        inner[nb:] = True
+        inner[F[(F < nb).any(axis=1)].ravel()] = False  # the first ring keeps the round rim
+        for _ in range(params.height_smoothing):  # Taubin lambda|mu steps: smooth without shrinking
+            for step in (params.laplacian_rate, -1.06 * params.laplacian_rate):
+                h[inner] += step * ((Avg @ h)[inner] - h[inner])
     h[nb:] = np.maximum(h[nb:], 1e-3 * spacing)
     # top sheet: all vertices; bottom sheet: interior vertices duplicated
     m = n - nb

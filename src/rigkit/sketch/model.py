@@ -48,7 +48,8 @@ class SketchParams:
         Topological Laplacian smoothing of the chordal axis and of the lifted
         surface (10 iterations, rate 0.5).
     smoothing_factor : int
-        Smoothing iterations near a cut or merge seam (5).
+        Smoothing iterations of the inflated heights (away from the rim) and
+        near a cut or merge seam (5).
     remesh_iterations : int
         Botsch-Kobbelt isotropic remeshing iterations (3), used when
         ``remesher == "botsch"``.
@@ -225,6 +226,7 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
     ip = InflateParams(
         laplacian_iterations=params.laplacian_iterations,
         laplacian_rate=params.laplacian_rate,
+        height_smoothing=params.smoothing_factor,
         remesh_iterations=params.remesh_iterations if params.remesher == "botsch" else 0,
         remesh_length=params.remesh_length,
     )
@@ -244,7 +246,6 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
     W = _weights(mesh.V, mesh.F, skel.C, skel.BE)
     if (np.bincount(np.argmax(W, axis=1), minlength=skel.n_bones) < 3).any():
         from rigkit.sketch.skeleton_edit import drop_idle_bones
-        from rigkit.sketch.skeletonize import orient_from_centre
 
         C2, BE2, W = drop_idle_bones(mesh.V, mesh.F, skel.C, skel.BE, W, weights=_weights)
         skel = Skeleton(C2, BE2)
@@ -724,8 +725,6 @@ class RiggedModel:
 
 
 def _stroke_list(stroke, source):
-    from rigkit.sketch.contour import parse_stroke
-
     try:
         arr = np.asarray(stroke, dtype=np.float64)
     except (TypeError, ValueError):

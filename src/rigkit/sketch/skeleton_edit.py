@@ -40,8 +40,6 @@ def collapse_bone(part, b: int):
     if sk.n_bones < 2:
         raise InputError("cannot collapse the only bone of a part", "collapse_bone")
     C, BE = collapse_edges(sk.C, sk.BE, b)
-    if winding_number(part.mesh.V, part.mesh.F, C[[BE[0, 0]]])[0] < 0.5:
-        pass
     return _reweighted(part, C, BE)
 
 

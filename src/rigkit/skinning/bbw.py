@@ -100,7 +100,7 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
     skeleton : Skeleton
     samples_per_bone : int, optional
         Segments per bone (``samples_per_bone + 1`` points, joints included).
-        Default: bone length over the mean surface edge length, at least 2.
+        Default: two per mean surface edge length of bone, at least 4.
 
     Returns
     -------
@@ -130,7 +130,7 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
     h = mean_edge_length(V, F)
     lengths = skeleton.bone_lengths
     if samples_per_bone is None:
-        nseg = np.maximum(np.ceil(lengths / h).astype(int), 2)
+        nseg = np.clip(np.ceil(2.0 * lengths / h).astype(int), 4, 400)
     else:
         if int(samples_per_bone) < 1:
             raise InputError(f"samples_per_bone must be at least 1, got {samples_per_bone}", "samples_per_bone")
@@ -263,33 +263,53 @@ def biharmonic_operator(TV: np.ndarray, TT: np.ndarray) -> sp.csc_matrix:
 
 
 class _Reduced:
-    """Factorisations of principal submatrices of one SPD matrix, sharing its ordering."""
+    """Factorisations of principal submatrices of one SPD matrix, sharing its ordering.
+
+    The matrix is stored once as COO triplets in the order of its
+    fill-reducing permutation (column-major, rows sorted), so a principal
+    submatrix is a boolean filter plus a renumbering, already in CSC order:
+    no sparse fancy indexing or index sorting per active-set step.
+    """
 
     def __init__(self, Q: sp.csc_matrix):
-        self.Q = Q
+        self.Q = sp.csc_matrix(Q)
+        n = self.Q.shape[0]
         if HAVE_CHOLMOD:
             from sksparse.cholmod import analyze
 
-            perm = analyze(Q, ordering_method="amd").P()
-            self.rank = np.empty(len(perm), np.int64)
-            self.rank[perm] = np.arange(len(perm))
+            perm = np.asarray(analyze(self.Q, ordering_method="amd").P())
         else:
-            self.rank = None
+            perm = np.arange(n)
+        self.perm = perm
+        self.rank = np.empty(n, np.int64)
+        self.rank[perm] = np.arange(n)
+        # Lower triangle in permuted numbering, sorted by (column, row).
+        C = sp.tril(self.Q[perm][:, perm], format="csc")
+        C.sort_indices()
+        self._rows = C.indices.astype(np.int64)
+        self._cols = np.repeat(np.arange(n), np.diff(C.indptr))
+        self._vals = C.data
 
     def factor(self, idx: np.ndarray):
         """Factor of ``Q[idx][:, idx]``; returns a callable solving with it."""
-        if self.rank is None:
-            f = factorize(self.Q[idx][:, idx], what="biharmonic system")
-            return f.solve
+        n = self.Q.shape[0]
+        if not HAVE_CHOLMOD:
+            return factorize(self.Q[idx][:, idx], what="biharmonic system").solve
         from sksparse.cholmod import analyze
 
-        # Order by the full matrix's fill-reducing permutation, so no new
-        # ordering is computed per system; CHOLMOD only does the numeric work.
-        order = np.argsort(self.rank[idx], kind="stable")
-        sub = idx[order]
-        Qp = self.Q[sub][:, sub].tocsc()
+        keep = np.zeros(n, bool)
+        keep[self.rank[idx]] = True
+        new = np.cumsum(keep) - 1  # permuted index -> position in the subsystem
+        e = keep[self._rows] & keep[self._cols]
+        k = int(keep.sum())
+        cols = new[self._cols[e]]
+        indptr = np.zeros(k + 1, np.int64)
+        np.cumsum(np.bincount(cols, minlength=k), out=indptr[1:])
+        Qp = sp.csc_matrix((self._vals[e], new[self._rows[e]], indptr), shape=(k, k))
         fac = analyze(Qp, ordering_method="natural")
         fac.cholesky_inplace(Qp)
+        # Subsystem position p holds original index perm[sorted ranks][p].
+        order = np.argsort(self.rank[idx], kind="stable")
         inv = np.empty_like(order)
         inv[order] = np.arange(len(order))
 
@@ -344,7 +364,17 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     return np.clip(x, lo, hi), total, converged
 
 
-def bbw_solve(TV: np.ndarray, TT: np.ndarray, b: np.ndarray, bc: np.ndarray, *, tol: float = 1e-7, max_iter: int = 200, progress=None):
+def bbw_solve(
+    TV: np.ndarray,
+    TT: np.ndarray,
+    b: np.ndarray,
+    bc: np.ndarray,
+    *,
+    tol: float = 1e-7,
+    max_iter: int = 200,
+    workers: int | None = None,
+    progress=None,
+):
     """Bounded biharmonic weights on a tet mesh: our solver.
 
     Parameters
@@ -359,6 +389,8 @@ def bbw_solve(TV: np.ndarray, TT: np.ndarray, b: np.ndarray, bc: np.ndarray, *, 
         multipliers.
     max_iter : int
         Active-set iterations per weight function.
+    workers : int, optional
+        Threads solving bones concurrently (default: one per CPU core).
 
     Returns
     -------
@@ -383,18 +415,28 @@ def bbw_solve(TV: np.ndarray, TT: np.ndarray, b: np.ndarray, bc: np.ndarray, *, 
     st.start("bounds")
     W = np.zeros((N, m))
     W[b] = bc
-    iters, ok = [], []
-    for j in range(m):
+
+    def one(j):
         x0 = X0[:, j]
         if (x0 >= 0).all() and (x0 <= 1).all():
-            W[free, j] = x0
-            iters.append(0)
-            ok.append(True)
-            continue
-        x, it, conv = _box_qp_active_set(red, Fr[:, j], x0, tol=tol, max_iter=max_iter)
+            return x0, 0, True
+        return _box_qp_active_set(red, Fr[:, j], x0, tol=tol, max_iter=max_iter)
+
+    # Bones are independent QPs; CHOLMOD and numpy release the GIL, so a
+    # thread per core overlaps them (libigl's bbw also runs bones in parallel).
+    if workers is None:
+        workers = min(m, os.cpu_count() or 1)
+    if workers > 1 and m > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=workers) as ex:
+            out = list(ex.map(one, range(m)))
+    else:
+        out = [one(j) for j in range(m)]
+    for j, (x, _, _) in enumerate(out):
         W[free, j] = x
-        iters.append(it)
-        ok.append(conv)
+    iters = [int(o[1]) for o in out]
+    ok = [bool(o[2]) for o in out]
     timings = st.finish()
     return W, {"iterations": iters, "converged": all(ok), **timings}
 
@@ -418,7 +460,8 @@ def bbw_weights(
     skeleton : Skeleton
         Bones ``skeleton.BE``; point handles are ignored.
     samples_per_bone : int, optional
-        Control segments per bone (default: bone length / mean edge length).
+        Control segments per bone (default: two per mean surface edge
+        length, at least 4).
     tet_quality : float or None
         TetGen radius-edge bound (default 2.0); None disables refinement.
     tol, max_iter :

@@ -37,6 +37,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import logging
 import secrets
 import threading
 import time
@@ -64,6 +65,7 @@ DEFAULT_MAX_UPLOAD = 32 << 20
 #: sessions held at once (a new one beyond this is refused with 503)
 DEFAULT_MAX_SESSIONS = 64
 UPLOAD_PATHS = ("/api/import", "/api/session.json")
+log = logging.getLogger("rigkit.web")
 
 
 # ------------------------------------------------------------------ sessions
@@ -188,7 +190,7 @@ async def _send_error(send, status: int, message: str):
 # ---------------------------------------------------------------------- app
 def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DEFAULT_MAX_BODY,
                max_upload: int = DEFAULT_MAX_UPLOAD, max_sessions: int = DEFAULT_MAX_SESSIONS,
-               studio_factory=None):
+               studio_factory=None, warm: bool = True):
     """Build the studio's ASGI application.
 
     Parameters
@@ -201,6 +203,9 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
         Sessions held at once.
     studio_factory : callable, optional
         Makes a session's :class:`~rigkit.web.studio.Studio` (default ``Studio()``).
+    warm : bool
+        At start-up, build one small part in a background thread, so that the
+        first stroke does not pay for importing and initialising the library.
 
     Returns
     -------
@@ -230,6 +235,9 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
                 resp = await fn(request, session)
             except InputError as err:
                 resp = JSONResponse({"error": str(err)}, status_code=400)
+            except Exception as err:  # a bug: the model is unchanged (operations commit last); say so
+                log.exception("internal error in %s", request.url.path)
+                resp = JSONResponse({"error": f"internal error ({type(err).__name__}: {err})"}, status_code=500)
             return reply(session, created, resp)
 
         return handler
@@ -307,6 +315,8 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
 
     @contextlib.asynccontextmanager
     async def lifespan(app):
+        if warm:
+            threading.Thread(target=warm_up, name="rigkit-warm-up", daemon=True).start()
         t = asyncio.get_running_loop().create_task(reaper())
         try:
             yield
@@ -338,6 +348,17 @@ class BodyLimitApp(BodyLimit):
         super().__init__(app, max_body, max_upload)
         self.state = app.state
         self.store = store
+
+
+def warm_up() -> None:
+    """Import the sketch library and build one small part (in a throwaway model)."""
+    import numpy as np
+
+    try:
+        t = np.linspace(0, 2 * np.pi, 60, endpoint=False)
+        Studio().apply({"op": "add_part", "stroke": np.c_[400 + 120 * np.cos(t), 300 + 50 * np.sin(t)].tolist()})
+    except Exception:  # never fatal: the first real request will report the problem
+        log.warning("warm-up failed", exc_info=True)
 
 
 def serve(host: str = "127.0.0.1", port: int = 8000, **kw) -> None:
