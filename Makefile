@@ -7,13 +7,17 @@ PY      ?= python3
 VENV    := .venv
 STAMP   := $(VENV)/.rigkit-installed
 NPMSTAMP := node_modules/.rigkit-installed
-APT_PKGS := libsuitesparse-dev chromium nodejs npm
 SUDO    := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: demo test bench system clean
 
 system:
-	@missing=""; for p in $(APT_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	@missing=""; \
+	[ -f /usr/include/suitesparse/cholmod.h ] || missing="$$missing libsuitesparse-dev"; \
+	command -v chromium >/dev/null || missing="$$missing chromium"; \
+	command -v node >/dev/null || missing="$$missing nodejs"; \
+	command -v npm >/dev/null || missing="$$missing npm"; \
+	[ -e /usr/lib/x86_64-linux-gnu/openblas-pthread ] || [ "$$(uname -m)" != x86_64 ] || missing="$$missing libopenblas0-pthread"; \
 	if [ -n "$$missing" ]; then echo "apt-get install:$$missing"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; fi
 

@@ -153,35 +153,7 @@ function leafTip(sk) { // the tip joint farthest (in bones) from the root
   return { bone: best, joint: sk.bones[best][1], head: sk.bones[best][0] };
 }
 
-await step('pose', async () => {
-  await click('button[data-mode=pose]');
-  const sk = await H(() => window.rigkit.state.skeleton);
-  const { bone, joint, head } = leafTip(sk);
-  const restPos = await H(() => window.rigkit.skinnedPositions());
-  const jp = await H((j) => window.rigkit.jointPage(j), joint);
-  const hp = await H((j) => window.rigkit.jointPage(j), head);
-  // drag the tip a quarter turn around its head, on screen
-  const dx = jp[0] - hp[0], dy = jp[1] - hp[1];
-  const before = await mark();
-  await drag(jp, [hp[0] - dy, hp[1] + dx], 15);
-  await page.mouse.up();
-  const timing = await waitOp(before);
-  const posed = await H(() => window.rigkit.skinnedPositions());
-  let gpuMoved = 0;
-  for (let i = 0; i < posed.length; i += 3) gpuMoved = Math.max(gpuMoved, Math.hypot(posed[i] - restPos[i], posed[i + 1] - restPos[i + 1], posed[i + 2] - restPos[i + 2]));
-  const quats = await H(() => window.rigkit.state.pose);
-  return { bone, joint, timing, browser_max_displacement: gpuMoved, pose: quats, model: await apiModel() };
-});
-
-await step('weights', async () => {
-  await H(() => window.rigkit.selectBone(0));
-  await page.check('#weights');
-  await page.waitForTimeout(100);
-  return { colored: await H(() => !!document.querySelector('#weights').checked) };
-});
-
 await step('second_part', async () => {
-  await page.uncheck('#weights');
   await click('button[data-mode=draw]');
   const before = await mark();
   await drawStroke(blob(W * 0.42 + 330, Hh * 0.55 - 120, 38, 80, 200));
@@ -215,7 +187,36 @@ await step('merge', async () => {
   return { preview, timing, model: await apiModel() };
 });
 
+await step('pose', async () => {
+  await click('button[data-mode=pose]');
+  const sk = await H(() => window.rigkit.state.skeleton);
+  const { bone, joint, head } = leafTip(sk);
+  const restPos = await H(() => window.rigkit.skinnedPositions());
+  const jp = await H((j) => window.rigkit.jointPage(j), joint);
+  const hp = await H((j) => window.rigkit.jointPage(j), head);
+  // drag the tip a quarter turn around its head, on screen
+  const dx = jp[0] - hp[0], dy = jp[1] - hp[1], c = Math.cos(Math.PI / 3), s = Math.sin(Math.PI / 3);
+  const before = await mark();
+  await drag(jp, [hp[0] + c * dx + s * dy, hp[1] - s * dx + c * dy], 15); // 60 degrees, counter-clockwise on screen
+  await page.mouse.up();
+  const timing = await waitOp(before);
+  const posed = await H(() => window.rigkit.skinnedPositions());
+  let gpuMoved = 0;
+  for (let i = 0; i < posed.length; i += 3) gpuMoved = Math.max(gpuMoved, Math.hypot(posed[i] - restPos[i], posed[i + 1] - restPos[i + 1], posed[i + 2] - restPos[i + 2]));
+  const quats = await H(() => window.rigkit.state.pose);
+  return { bone, joint, timing, browser_max_displacement: gpuMoved, pose: quats, model: await apiModel() };
+});
+
+await step('weights', async () => {
+  await H(() => window.rigkit.selectBone(window.rigkit.state.skeleton.bones.length - 1));
+  await page.check('#weights');
+  await page.waitForTimeout(100);
+  return { colored: await H(() => !!document.querySelector('#weights').checked) };
+});
+
 await step('cut', async () => {
+  await page.uncheck('#weights');
+  const modelBefore = await apiModel();
   await click('button[data-mode=cut]');
   const before = await mark();
   const [ox, oy] = await origin();
@@ -223,7 +224,7 @@ await step('cut', async () => {
   await drag([ox + x, oy + Hh * 0.55 - 130], [ox + x + 10, oy + Hh * 0.55 + 130], 20);
   await page.mouse.up();
   const timing = await waitOp(before);
-  return { timing, model: await apiModel() };
+  return { timing, before: modelBefore, model: await apiModel() };
 });
 
 await step('edit', async () => {

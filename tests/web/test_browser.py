@@ -89,7 +89,7 @@ def test_draw_adds_closed_rigged_part(session):
 
 
 def test_part_drawn_fast_enough(session):
-    """Release -> part drawn for 300-point strokes (printed; the goal is < 300 ms)."""
+    """Release -> part drawn for 300-point strokes (printed, not asserted; the goal is < 300 ms)."""
     results, _, _ = session
     first = step(results, "draw")["timing"]
     rep = step(results, "draw_repeat")["times"]
@@ -130,8 +130,8 @@ def test_merge_joins_two_parts(session):
 
 def test_cut_keeps_model_closed(session):
     results, _, _ = session
-    before = step(results, "merge")["model"]
     rec = step(results, "cut")
+    before = rec["before"]
     m = rec["model"]
     assert m["mesh"]["closed"] and m["mesh"]["manifold"], m
     assert m["mesh"]["n_vertices"] != before["mesh"]["n_vertices"], "the cut changed nothing"

@@ -429,7 +429,7 @@ function partJoints(part) {
 }
 
 canvas.addEventListener('pointerdown', (e) => {
-  console.log('down', e.button, mode, hooks.busy); if (e.button !== 0 || mode === 'view' || hooks.busy) return;
+  if (e.button !== 0 || mode === 'view' || hooks.busy) return;
   const px = pointerPx(e);
   canvas.setPointerCapture(e.pointerId);
   if (mode === 'draw' || mode === 'cut') {
@@ -444,7 +444,7 @@ canvas.addEventListener('pointerdown', (e) => {
     if (j >= 0) dragJoint = { joint: j, pos: M.C[j].clone(), moved: false };
     else { M.selectedBone = nearestBone(px); updateHeatmap(); updateUi(); requestRender(); }
   } else if (mode === 'merge') {
-    const part = pickPart(px); console.log('merge pick', part, px, M.state.parts.length);
+    const part = pickPart(px);
     if (part >= 0 && M.state.parts.length > 1) {
       dragMerge = { part, start: pixelToWorld(px[0], px[1]), offset: new THREE.Vector3(), joints: partJoints(part), snap: null };
       dragUniforms.dragPart.value = part;
@@ -662,20 +662,17 @@ Object.assign(hooks, {
   jointPage(j) { const r = canvas.getBoundingClientRect(); const [x, y] = worldToPixel(posedJoints()[j]); return [x + r.left, y + r.top]; },
   canvasOrigin() { const r = canvas.getBoundingClientRect(); return [r.left, r.top]; },
   partPage(part) {
-    // a vertex of the part that the ray from the camera hits first
+    // a pixel that shows the part: its projected centroid, else points between the centroid and its vertices
     const r = canvas.getBoundingClientRect();
-    const pos = M.rest; let best = null, bz = Infinity;
+    const pos = M.rest, px = [];
     for (let i = 0; i < M.partAttr.length; i++) {
-      if (Math.round(M.partAttr[i]) !== part) continue;
-      const px = worldToPixel(new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
-      if (pickPart(px) === part) {
-        const c = new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
-        const d = c.clone().project(camera).z;
-        if (d < bz) { bz = d; best = px; }
-        if (best) break;
-      }
+      if (Math.round(M.partAttr[i]) === part) px.push(worldToPixel(new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
     }
-    return best && [best[0] + r.left, best[1] + r.top];
+    if (!px.length) return null;
+    const c = [px.reduce((s, p) => s + p[0], 0) / px.length, px.reduce((s, p) => s + p[1], 0) / px.length];
+    const tries = [c, ...px.map((p) => [(p[0] + c[0]) / 2, (p[1] + c[1]) / 2])];
+    const hit = tries.find((p) => pickPart(p) === part);
+    return hit ? [hit[0] + r.left, hit[1] + r.top] : null;
   },
   // vertex positions as skinned by the current bone matrices (the same maths the GPU runs)
   skinnedPositions() {
@@ -695,9 +692,33 @@ Object.assign(hooks, {
   selectBone(b) { M.selectedBone = b; updateHeatmap(); updateUi(); requestRender(); },
 });
 
+// Compile the shaders once at start-up (a tiny skinned mesh, a joint, a bone
+// line), so the first part drawn does not wait for shader compilation.
+function warmShaders() {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([0, 0, 0, 0.01, 0, 0, 0, 0.01, 0]), 3));
+  g.setAttribute('normal', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1]), 3));
+  g.setAttribute('partId', new THREE.BufferAttribute(new Float32Array(3), 1));
+  g.setAttribute('skinIndex', new THREE.Uint16BufferAttribute(new Uint16Array(12), 4));
+  g.setAttribute('skinWeight', new THREE.Float32BufferAttribute(new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]), 4));
+  const m = new THREE.SkinnedMesh(g, material);
+  const bone = new THREE.Bone();
+  m.add(bone);
+  m.bind(new THREE.Skeleton([bone]), new THREE.Matrix4());
+  const j = new THREE.Mesh(jointGeo, jointMat);
+  const lg = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(0.01, 0, 0)]);
+  const l = new THREE.LineSegments(lg, boneMat);
+  const tmp = [m, j, l];
+  tmp.forEach((o) => scene.add(o));
+  renderer.render(scene, camera);
+  tmp.forEach((o) => scene.remove(o));
+  g.dispose(); lg.dispose(); m.skeleton.dispose();
+}
+
 // ------------------------------------------------------------------ start
 window.addEventListener('resize', resize);
 resize();
+warmShaders();
 setMode('draw');
 api('/api/model').then((r) => r.json()).then((st) => { applyState(st); hooks.ready = true; setStatus('ready: draw an outline'); })
   .catch((err) => { setStatus(`cannot reach the server: ${err.message}`, true); hooks.ready = true; });

@@ -344,6 +344,7 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     converged = False
     for phase_tol in (max(tol, 1e-4), tol):
         converged = False
+        seen: set = set()
         while total < max_iter:
             total += 1
             fixed = Alo | Ahi
@@ -359,6 +360,19 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
             if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
                 converged = True
                 break
+            key = hash((Alo.tobytes(), Ahi.tobytes()))
+            if key in seen:
+                # Cycling (Q is not an M-matrix): take a more cautious step,
+                # fixing violators but releasing only the worst multipliers.
+                rel = rel_lo | rel_hi
+                if add_lo.any() or add_hi.any():
+                    rel_lo[:] = rel_hi[:] = False
+                else:
+                    worst = np.abs(np.where(rel, g, 0.0))
+                    cut = np.quantile(worst[rel], 0.9)
+                    rel_lo &= worst >= cut
+                    rel_hi &= worst >= cut
+            seen.add(key)
             Alo = (Alo & ~rel_lo) | add_lo
             Ahi = (Ahi & ~rel_hi) | add_hi
     return np.clip(x, lo, hi), total, converged
@@ -371,7 +385,7 @@ def bbw_solve(
     bc: np.ndarray,
     *,
     tol: float = 1e-7,
-    max_iter: int = 200,
+    max_iter: int = 400,
     workers: int | None = None,
     progress=None,
 ):
@@ -448,7 +462,7 @@ def bbw_weights(
     samples_per_bone: int | None = None,
     tet_quality: float | None = TET_QUALITY,
     tol: float = 1e-7,
-    max_iter: int = 200,
+    max_iter: int = 400,
     progress=None,
 ) -> SkinningResult:
     """Bounded biharmonic skinning weights of a closed surface.
