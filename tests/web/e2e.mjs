@@ -224,7 +224,8 @@ await step('cut', async () => {
   await drag([ox + x, oy + Hh * 0.55 - 130], [ox + x + 10, oy + Hh * 0.55 + 130], 20);
   await page.mouse.up();
   const timing = await waitOp(before);
-  return { timing, before: modelBefore, model: await apiModel() };
+  const ink = await H(() => { const c = document.getElementById('overlay'); const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i]) n++; return n; });
+  return { timing, before: modelBefore, model: await apiModel(), overlay_ink: ink };
 });
 
 await step('edit', async () => {

@@ -78,14 +78,18 @@ def test_draw_adds_closed_rigged_part(session):
     m = rec["model"]
     assert m["mesh"]["closed"] and m["mesh"]["manifold"], m
     assert m["bones"] >= 1 and m["parts"] == 1, m
-    # the same, through the API with the browser's session id, from outside the browser
+    # from outside the browser, through the API with the browser's session id: the session's
+    # (final) model is closed and its skeleton is a forest (joints = bones + components)
     st = api_model(server, m["session"])
-    assert st["mesh"]["n_vertices"] == m["mesh"]["n_vertices"]
+    assert st["mesh"]["closed"] and st["mesh"]["manifold"]
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
     sk = st["skeleton"]
-    assert len(sk["bones"]) == m["bones"]
-    # the skeleton is one tree: b bones over b + 1 joints, exactly one root bone
-    assert len(sk["joints"]) == len(sk["bones"]) + 1
-    assert sum(p < 0 for p in sk["parents"]) == 1
+    BE = np.asarray(sk["bones"])
+    nj = len(sk["joints"])
+    k, _ = connected_components(coo_matrix((np.ones(len(BE)), (BE[:, 0], BE[:, 1])), shape=(nj, nj)), directed=False)
+    assert nj == len(BE) + k
 
 
 def test_part_drawn_fast_enough(session):
@@ -103,9 +107,12 @@ def test_part_drawn_fast_enough(session):
 def test_pose_moves_vertices(session):
     results, _, server = session
     rec = step(results, "pose")
-    assert rec["browser_max_displacement"] > 1.0, rec  # the GPU-skinned mesh followed the drag
+    # world units: the canvas spans [-1, 1] along its longer side
+    assert rec["browser_max_displacement"] > 0.05, rec  # the skinned mesh followed the drag in the browser
     m = rec["model"]
-    assert m["posed_max_displacement"] > 1.0, m  # and the server holds the same pose
+    assert m["posed_max_displacement"] > 0.05, m  # and the server holds the same pose:
+    # the browser's skinning (4 strongest influences, as on the GPU) agrees with the library's LBS
+    assert abs(m["posed_max_displacement"] - rec["browser_max_displacement"]) < 0.02 * m["posed_max_displacement"]
     q = np.asarray(rec["pose"], dtype=float)
     assert np.allclose(np.linalg.norm(q, axis=1), 1, atol=1e-5)
     assert np.abs(q[rec["bone"], :3]).max() > 0.1  # the dragged bone rotated
@@ -135,6 +142,7 @@ def test_cut_keeps_model_closed(session):
     m = rec["model"]
     assert m["mesh"]["closed"] and m["mesh"]["manifold"], m
     assert m["mesh"]["n_vertices"] != before["mesh"]["n_vertices"], "the cut changed nothing"
+    assert rec["overlay_ink"] == 0, "the cut line was left on the page"
 
 
 def test_edit_skeleton(session):

@@ -314,7 +314,10 @@ function updateHeatmap() {
     material.vertexColors = false;
     material.color.set(0xd9b38c);
   }
-  material.needsUpdate = true;
+  if (material.userData.colored !== !!on) { // a shader variant change: recompile only then
+    material.userData.colored = !!on;
+    material.needsUpdate = true;
+  }
   requestRender();
 }
 
@@ -343,6 +346,8 @@ const HINTS = {
 };
 function setMode(m) {
   mode = m;
+  stroke = null;
+  drawOverlay(true);
   hooks.mode = m;
   document.querySelectorAll('#modes button').forEach((b) => b.classList.toggle('active', b.dataset.mode === m));
   controls.mouseButtons = m === 'view'
@@ -364,11 +369,19 @@ function pointerPx(e) {
   const r = canvas.getBoundingClientRect();
   return [e.clientX - r.left, e.clientY - r.top];
 }
-// The stroke is drawn incrementally (only the new segments), which keeps the
-// repainted area, and so the compositing work per pointer event, small.
-let drawnUpTo = 0;
+// The stroke is painted once per frame from the current state (so a stale
+// stroke can never stay on screen), incrementally while drawing (only the new
+// segments: a small repainted area keeps compositing cheap).
+let drawnUpTo = 0, overlayQueued = false;
 function drawOverlay(final = false) {
-  if (final || !stroke) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; return; }
+  if (final) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; }
+  if (overlayQueued) return;
+  overlayQueued = true;
+  requestAnimationFrame(paintOverlay);
+}
+function paintOverlay() {
+  overlayQueued = false;
+  if (!stroke) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; return; }
   octx.strokeStyle = mode === 'cut' ? '#ff6b6b' : '#7fd4ff';
   octx.lineWidth = 2;
   octx.lineCap = 'round';
@@ -380,9 +393,8 @@ function drawOverlay(final = false) {
   }
   if (stroke.length < 2 || drawnUpTo >= stroke.length - 1) return;
   octx.beginPath();
-  const start = Math.max(drawnUpTo, 0);
-  octx.moveTo(stroke[start][0], stroke[start][1]);
-  for (let i = start + 1; i < stroke.length; i++) octx.lineTo(stroke[i][0], stroke[i][1]);
+  octx.moveTo(stroke[drawnUpTo][0], stroke[drawnUpTo][1]);
+  for (let i = drawnUpTo + 1; i < stroke.length; i++) octx.lineTo(stroke[i][0], stroke[i][1]);
   octx.stroke();
   drawnUpTo = stroke.length - 1;
 }
@@ -473,12 +485,14 @@ canvas.addEventListener('pointerup', async (e) => {
     hooks.lastStroke = pts.length;
     const t0 = performance.now();
     if (mode === 'draw') {
-      if (pts.length >= 3) await runOp({ op: 'add_part', stroke: pts.map(roundPt), view: currentView() }, 'Adding part', t0, pts.length);
+      try {
+        if (pts.length >= 3) await runOp({ op: 'add_part', stroke: pts.map(roundPt), view: currentView() }, 'Adding part', t0, pts.length);
+      } finally { if (!stroke) drawOverlay(true); } // the outline stays until the part is drawn (or refused)
     } else if (mode === 'cut') {
+      drawOverlay(true);
       const a = pts[0], b = pts[pts.length - 1];
       if (Math.hypot(b[0] - a[0], b[1] - a[1]) > 4) await runOp({ op: 'cut', stroke: [roundPt(a), roundPt(b)], view: currentView() }, 'Cutting', t0, 2);
     }
-    drawOverlay(true);
   } else if (dragPose) {
     dragPose = null;
     await runOp({ op: 'pose', rotations: M.quats }, 'Posing', performance.now(), 0, { keepView: true });

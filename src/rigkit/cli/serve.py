@@ -40,6 +40,7 @@ def run(args) -> int:
         sock.bind((args.host, args.port))
     except OSError as exc:
         raise InputError(f"cannot listen on {args.host}:{args.port} ({exc.strerror})", "--port") from None
+    sock.listen(128)  # connections queue from now on, so the URL printed below works at once
     port = sock.getsockname()[1]
     host = f"[{args.host}]" if ":" in args.host else args.host
     print(f"rigkit studio: http://{host}:{port}/  (Ctrl+C to stop)", flush=True)

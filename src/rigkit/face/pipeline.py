@@ -34,13 +34,29 @@ class FaceParams:
     iterations : int
         Refinement iterations at most (EBFR used 3).
     beta : float
-        Weight of the pull towards the transferred prior gradients.
+        Weight of the pull towards the transferred prior gradients in the
+        first refinement iteration.
+    beta_final : float or None
+        Its value in the last iteration, reached geometrically (EBFR lowers
+        beta as the weights become reliable); ``None`` keeps ``beta``.
     kappa, theta : float
         EBFR prior weights ``((1 + |D*|) / (kappa + |D*|))^theta`` (paper: 0.1, 2).
     sparseness : float
         L1 weight of the weight QP, relative to each blendshape's squared size.
     closeness : float
-        Pull of the weights towards the user's guesses (same scale).
+        Pull of the weights towards the user's guesses (same scale), in the
+        estimation stage.
+    closeness_final : float or None
+        Its value in the last iteration's weight step (geometric schedule);
+        ``None`` keeps ``closeness``.
+    refit_weights : bool
+        Relaxed L1 weights: the sparseness term selects each scan's shapes,
+        then they are refitted without it (:func:`rigkit.face.weights.fit_weights`).
+    exclusive_guesses : bool
+        A scan with weight guesses uses only the shapes guessed for it; the
+        others stay at zero (EBFR's user-given weight vector per pose, where an
+        unnamed shape means "not in this expression"). Scans without guesses
+        may use every shape.
     tolerance : float
         Stop when an iteration lowers the fit residual by less than this fraction.
     rigid_threshold : float
@@ -58,11 +74,15 @@ class FaceParams:
     """
 
     iterations: int = 3
-    beta: float = 0.05
+    beta: float = 0.5
+    beta_final: float | None = 0.005
     kappa: float = 0.1
     theta: float = 2.0
-    sparseness: float = 1e-3
+    sparseness: float = 0.1
     closeness: float = 0.1
+    closeness_final: float | None = None
+    refit_weights: bool = True
+    exclusive_guesses: bool = True
     tolerance: float = 1e-3
     rigid_threshold: float = 0.02
     split_asymmetric: bool = False
@@ -74,6 +94,8 @@ class FaceParams:
         checks = {
             "iterations": self.iterations >= 0,
             "beta": self.beta > 0,
+            "beta_final": self.beta_final is None or self.beta_final > 0,
+            "closeness_final": self.closeness_final is None or self.closeness_final >= 0,
             "kappa": self.kappa > 0,
             "theta": self.theta >= 0,
             "sparseness": self.sparseness >= 0,
@@ -87,6 +109,24 @@ class FaceParams:
         bad = [k for k, ok in checks.items() if not ok]
         if bad:
             raise InputError(f"face settings out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
+
+    def schedule(self, name: str, step: int) -> float:
+        """Value of ``name`` (``beta`` or ``closeness``) at a step: geometric from its first to its final value.
+
+        ``beta`` steps are the iterations ``1..iterations``; ``closeness`` steps
+        are the weight fits ``0..iterations`` (0: the estimation stage).
+        """
+        first, last = getattr(self, name), getattr(self, name + "_final")
+        if last is None or first == last:
+            return float(first)
+        if name == "beta":  # iterations 1..n; the last one always uses the final value
+            f = 1.0 if self.iterations <= 1 else (step - 1) / (self.iterations - 1)
+        else:  # weight fits 0..n
+            f = 1.0 if self.iterations <= 0 else step / self.iterations
+        f = min(max(f, 0.0), 1.0)
+        if first <= 0 or last <= 0:
+            return float(first + (last - first) * f)
+        return float(first * (last / first) ** f)
 
     @classmethod
     def keys(cls) -> list[str]:
@@ -251,7 +291,8 @@ def fit_scans(neutral, deltas, scans, rigid, params: FaceParams, guesses=None, r
     for _ in range(max(rounds, 1)):
         R, t, _ = procrustes(S[:, rigid], np.ascontiguousarray(target[:, rigid]))
         A = np.einsum("bij,bnj->bni", R, S) + t[:, None]
-        W = fit_weights(deltas, A - N, params.sparseness, params.closeness, guesses, solver=params.weight_solver)
+        W = fit_weights(deltas, A - N, params.sparseness, params.closeness, guesses, solver=params.weight_solver,
+                        refit=params.refit_weights)
         target = N + np.tensordot(W, deltas, axes=(1, 0))
     R, t, _ = procrustes(S[:, rigid], np.ascontiguousarray(target[:, rigid]))
     A = np.einsum("bij,bnj->bni", R, S) + t[:, None]
@@ -352,10 +393,15 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
             guesses = guesses_array(weights_init, scan_names, names)
         else:
             guesses = np.asarray(weights_init, dtype=np.float64)
+        support = None
+        if guesses is not None and params.exclusive_guesses:
+            support = np.isfinite(guesses)
+            support[~support.any(axis=1)] = True
         Fraw = triangle_frames(S, generic.F) @ op.Q  # scan gradients before alignment (+ identity)
         R, t, _ = procrustes(S[:, rig_idx], np.broadcast_to(N[rig_idx], (len(S), len(rig_idx), 3)).copy())
         aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
-        W = fit_weights(prior, aligned - N, params.sparseness, params.closeness, guesses, solver=params.weight_solver)
+        W = fit_weights(prior, aligned - N, params.sparseness, params.schedule("closeness", 0), guesses,
+                        solver=params.weight_solver, refit=params.refit_weights, support=support)
         pred = N + np.tensordot(W, prior, axes=(1, 0))
         res = scan_residuals(aligned, pred)
 
@@ -370,13 +416,13 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
     for it in range(1, params.iterations + 1):
         with timer.stage("refine gradients"):
             G = R[:, None] @ Fraw - eye
-            D = refine_gradients(W, G, Dstar, params.beta, params.kappa, params.theta, free=free, chunk=params.chunk)
+            D = refine_gradients(W, G, Dstar, params.schedule("beta", it), params.kappa, params.theta, free=free, chunk=params.chunk)
         with timer.stage("positions"):
             deltas = op.solve(D)
             deltas[~free] = prior[~free]
         with timer.stage("align+weights"):
-            W = fit_weights(deltas, aligned - N, params.sparseness, params.closeness, guesses,
-                            solver=params.weight_solver)
+            W = fit_weights(deltas, aligned - N, params.sparseness, params.schedule("closeness", it), guesses,
+                            solver=params.weight_solver, refit=params.refit_weights, support=support)
             pred = N + np.tensordot(W, deltas, axes=(1, 0))
             R, t, _ = procrustes(S[:, rig_idx], np.ascontiguousarray(pred[:, rig_idx]))
             aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]

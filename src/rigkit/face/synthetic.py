@@ -146,25 +146,58 @@ def expression_units(names) -> list[list[int]]:
     return units
 
 
-def _expression_weights(units, k, n_scans, total, active, weight_range, one_sided, rng):
+def unit_regions(rig: BlendshapeRig, units) -> np.ndarray:
+    """Which half of the face each unit acts on: True for the upper face (brows, eyes), False for the lower.
+
+    A unit is "upper" when its motion-weighted mean height (y) lies above the
+    motion-weighted mean height of all the shapes together.
+    """
+    nrm = np.linalg.norm(rig.deltas, axis=2)  # (k, n)
+    y = rig.neutral[:, 1]
+    mid = float(np.sum(nrm * y) / max(np.sum(nrm), 1e-300))
+    return np.array([float(np.sum(nrm[u] * y) / max(np.sum(nrm[u]), 1e-300)) > mid for u in units])
+
+
+def _expression_weights(units, upper, k, n_scans, total, active, weight_range, one_sided, second, leak, rng):
     """Weights of scans that each perform one or two expression units (see :func:`make_synthetic_actor`)."""
     W = np.zeros((total, k))
     lo, hi = weight_range
-    cover = rng.permutation(len(units))
+    nu = len(units)
+    order = rng.permutation(nu)
+    # deal the units out so that a scan given two gets one upper-face and one lower-face unit when it can
+    up = [u for u in order if upper[u]]
+    dn = [u for u in order if not upper[u]]
+    dealt = [[] for _ in range(n_scans)]
+    for j, u in enumerate(up[::-1] if len(up) < len(dn) else dn[::-1]):  # the larger group first
+        dealt[j % n_scans].append(u)
+    rest = dn[::-1] if len(up) < len(dn) else up[::-1]
+    slots = sorted(range(n_scans), key=lambda j: len(dealt[j]))
+    for j, u in zip(slots * (len(rest) // max(n_scans, 1) + 1), rest):
+        dealt[j].append(u)
     for j in range(total):
-        chosen = [units[u] for u in cover[j::n_scans]] if j < n_scans else []
-        if not chosen or (rng.uniform() < 0.3 and sum(map(len, chosen)) < active):
-            chosen.append(units[rng.integers(len(units))])  # a second unit, or a random one (held back)
+        chosen = list(dealt[j]) if j < n_scans else []
+        if not chosen:
+            chosen.append(int(rng.integers(nu)))
+        if len(chosen) == 1 and rng.uniform() < second:
+            other = [u for u in range(nu) if upper[u] != upper[chosen[0]]] or list(range(nu))
+            chosen.append(int(other[rng.integers(len(other))]))
         picked = []
-        for unit in chosen:
+        for ui in chosen:
+            unit = units[ui]
             if len(unit) == 2 and rng.uniform() < one_sided:
                 unit = [unit[rng.integers(2)]]  # a one-sided expression (a wink, half a smile)
-            if len(picked) + len(unit) <= active or not picked:
+            if sum(map(len, picked)) + len(unit) <= active or not picked:
                 picked.append(unit)
         for unit in picked:
             w = rng.uniform(lo, hi)
             W[j, unit] = w * rng.uniform(0.85, 1.0, size=len(unit)) if len(unit) > 1 else w
-    return W
+    # unintended co-activations: a weak extra shape the actor was not asked for (not in the requested set)
+    requested = W > 0
+    for j in np.nonzero(rng.uniform(size=total) < leak)[0]:
+        others = np.nonzero(~requested[j])[0]
+        if len(others):
+            W[j, others[rng.integers(len(others))]] = rng.uniform(0.05, 0.2)
+    return W, requested
 
 
 def _mix_weights(k, n_scans, total, active, rng):
@@ -183,7 +216,8 @@ def _mix_weights(k, n_scans, total, active, rng):
 
 def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, n_holdout: int = 6,
                          identity_scale: float = 1.0, change: float = 0.3, active: int = 4,
-                         kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2,
+                         kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2, second: float = 0.3,
+                         leak: float = 0.25,
                          rotation_deg: float = 10.0, translation: float = 0.05, noise: float = 1e-4,
                          ) -> SyntheticActor:
     """Synthesise an actor from a generic model: identity, true blendshapes and scans.
@@ -218,6 +252,12 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
         a pair differ by up to 15 %.
     one_sided : float
         Probability that a pair is performed on one side only.
+    second : float
+        Probability that a scan dealt one unit performs a second one, from the
+        other half of the face (``expressions``).
+    leak : float
+        Probability that a scan also shows a weak (weight in [0.05, 0.2])
+        shape the actor was not asked for (``expressions``).
     rotation_deg, translation : float
         Largest head rotation (degrees) and translation (fraction of the bounding-box diagonal).
     noise : float
@@ -277,9 +317,11 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     total = n_scans + n_holdout
     if kind == "mixes":
         W = _mix_weights(k, n_scans, total, active, rng)
+        requested = W > 0
     else:
-        W = _expression_weights(expression_units(g.names), k, n_scans, total, max(int(active), 1),
-                                weight_range, one_sided, rng)
+        units = expression_units(g.names)
+        W, requested = _expression_weights(units, unit_regions(g, units), k, n_scans, total, max(int(active), 1),
+                                           weight_range, one_sided, second, leak, rng)
     poses = N + np.tensordot(W, true, axes=(1, 0))
     Rm = Rotation.from_rotvec(
         rng.normal(size=(total, 3)) / np.sqrt(3) * np.deg2rad(rotation_deg) * rng.uniform(0, 1, (total, 1))
@@ -287,7 +329,7 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     tm = rng.uniform(-1, 1, (total, 3)) * translation * diag
     scans = np.einsum("bij,bnj->bni", Rm, poses) + tm[:, None] + rng.normal(scale=noise * diag, size=poses.shape)
     return SyntheticActor(g, model.rigid, N, true, scans[:n_scans], W[:n_scans], Rm[:n_scans], tm[:n_scans],
-                          scans[n_scans:], W[n_scans:], requested=(W[:n_scans] > 0).astype(float))
+                          scans[n_scans:], W[n_scans:], requested=requested[:n_scans].astype(float))
 
 
 def naive_copy(generic: BlendshapeRig, neutral) -> np.ndarray:

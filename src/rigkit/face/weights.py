@@ -37,7 +37,8 @@ def weight_qp_terms(deltas, offsets, sparseness=0.0, closeness=0.0, guesses=None
 
 
 def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0, guesses=None,
-                lower: float = 0.0, upper: float = 1.0, solver: str = "clarabel") -> np.ndarray:
+                lower: float = 0.0, upper: float = 1.0, solver: str = "clarabel", refit: bool = False,
+                support_tol: float = 0.02, support=None) -> np.ndarray:
     """Blendshape weights that best explain each scan, within ``[lower, upper]``.
 
     For every scan ``j`` solves the QP
@@ -68,6 +69,18 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
     solver : {"clarabel", "lsq_linear"}
         ``clarabel`` (through qpsolvers) handles every term; scipy's
         ``lsq_linear`` (bounded least squares) only works without sparseness.
+    refit : bool
+        Relaxed L1: use the sparse solution only to pick each scan's active
+        shapes (weights above ``support_tol``), then solve the same QP again
+        without the sparseness term with the other weights held at zero. The
+        L1 term shrinks every active weight by about ``sparseness``; the refit
+        removes that bias, so a strong sparseness can reject spurious shapes
+        without making the kept weights too small.
+    support_tol : float
+        Weight above which a shape counts as active (``refit``).
+    support : (s, k) bool array, optional
+        Shapes each scan may use; the others are held at zero (e.g. the
+        shapes named in a scan's guesses, as in EBFR's per-pose weight vectors).
 
     Returns
     -------
@@ -86,6 +99,14 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
         guesses = np.asarray(guesses, dtype=np.float64)
         if guesses.shape != (s, k):
             raise InputError(f"weight guesses must be ({s}, {k}), got {guesses.shape}")
+    if support is not None:
+        support = np.broadcast_to(np.asarray(support, dtype=bool), (s, k))
+        if not support.all():
+            return _on_supports(B, Y, support, sparseness, closeness, guesses, lower, upper, solver, refit,
+                                support_tol)
+    if refit and sparseness > 0:
+        W = fit_weights(B, Y, sparseness, closeness, guesses, lower, upper, solver)
+        return _on_supports(B, Y, W > max(support_tol, lower), 0.0, closeness, guesses, lower, upper, solver)
     P, q = weight_qp_terms(B, Y, sparseness, closeness, guesses)
     d = np.sqrt(np.maximum(np.einsum("ij,ij->i", B.reshape(k, -1), B.reshape(k, -1)), 1e-300))
     d = np.maximum(d, 1e-6 * d.max())
@@ -125,6 +146,21 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
             u = _bounded_quadratic(P if P.ndim == 2 else P[j], q[j], lb, ub)
         W[j] = u / d
     return np.clip(W, lower, upper)
+
+
+def _on_supports(B, Y, support, sparseness, closeness, guesses, lower, upper, solver, refit=False,
+                 support_tol=0.02) -> np.ndarray:
+    """:func:`fit_weights` with the weights outside ``support`` (s, k) held at zero: one QP per distinct support."""
+    s, k = support.shape
+    out = np.zeros((s, k))
+    for pattern in np.unique(support, axis=0):
+        rows = np.nonzero((support == pattern).all(axis=1))[0]
+        idx = np.nonzero(pattern)[0]
+        if len(idx):
+            g = None if guesses is None else guesses[np.ix_(rows, idx)]
+            out[np.ix_(rows, idx)] = fit_weights(B[idx], Y[rows], sparseness, closeness, g, lower, upper, solver,
+                                                 refit=refit, support_tol=support_tol)
+    return np.clip(out, lower, upper)
 
 
 def _bounded_quadratic(P, q, lb, ub) -> np.ndarray:

@@ -147,6 +147,20 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
     jbone = np.where(count == 1, jb[used], -1)
     P = np.vstack([C[used], P])
     bone = np.concatenate([jbone, bone])
+    # Coincident points (e.g. two joints at one place) would be merged by
+    # TetGen: keep one, free if the bones disagree.
+    _, first, inv = np.unique(P, axis=0, return_index=True, return_inverse=True)
+    inv = inv.ravel()
+    if len(first) < len(P):
+        agree = np.full(len(first), True)
+        np.logical_and.at(agree, inv, bone == bone[first][inv])
+        keep_first = np.zeros(len(P), bool)
+        keep_first[first] = True
+        bone = np.where(agree[inv], bone, -1)
+        # Drop duplicates but keep order (joints first).
+        P, bone = P[keep_first], bone[keep_first]
+        used_mask = keep_first[: len(used)]
+        used = used[used_mask]
     # For the "keep one point per bone" rescue: points lying on each bone.
     on_bone = [np.concatenate([np.flatnonzero(np.isin(used, BE[j])), len(used) + np.flatnonzero(bone[len(used):] == j)]) for j in range(len(BE))]
 

@@ -77,6 +77,33 @@ def _from_inside(src: np.ndarray, dst: np.ndarray, normal: np.ndarray) -> np.nda
     return np.einsum("ij,ij->i", dst - src, normal) > 0
 
 
+#: Fixed, irrational-ish directions for the ray-parity inside test.
+_PARITY_DIRS = np.array([[0.5773, 0.5774, 0.5773], [-0.8017, 0.2672, 0.5345], [0.1961, -0.9806, 0.0123]])
+
+
+def inside_by_parity(tree, V: np.ndarray, F: np.ndarray, P: np.ndarray) -> np.ndarray:
+    """Whether points ``P`` are inside the surface: majority of three ray-parity tests.
+
+    Cheap for tens of points (joints, bone midpoints) with a built ``igl.AABB``.
+    """
+    P = np.ascontiguousarray(np.atleast_2d(P), dtype=np.float64)
+    votes = np.zeros(len(P), int)
+    for d in _PARITY_DIRS:
+        hits = tree.intersect_ray(V, F, P, np.ascontiguousarray(np.repeat(d[None], len(P), 0)))
+        votes += np.array([len(h) % 2 for h in hits], int)
+    return votes >= 2
+
+
+def _closed_oriented(F: np.ndarray, n: int) -> bool:
+    """Every directed edge has its reverse (closed, consistently oriented); 1-D integer keys, fast."""
+    a = F.ravel()
+    b = F[:, [1, 2, 0]].ravel()
+    keys = np.sort(a * n + b)
+    rev = b * n + a
+    pos = np.minimum(np.searchsorted(keys, rev), len(keys) - 1)
+    return bool((keys[pos] == rev).all())
+
+
 def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, ends: np.ndarray, skip: np.ndarray | float = 0.0) -> np.ndarray:
     """Which segments ``starts[k] -> ends[k]`` cross the surface ``(V, F)``.
 
@@ -108,7 +135,16 @@ def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, end
     return (fid >= 0) & (np.nan_to_num(t, nan=np.inf) < limit)
 
 
-def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: float | None = None, tie_ratio: float = TIE_RATIO):
+def visible_nearest_bones(
+    mesh: Mesh,
+    A: np.ndarray,
+    B: np.ndarray,
+    *,
+    skip: float | None = None,
+    tie_ratio: float = TIE_RATIO,
+    usable: np.ndarray | None = None,
+    tree=None,
+):
     """Per vertex, the nearest bone visible from it (and its ties).
 
     Parameters
@@ -122,6 +158,10 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
     tie_ratio : float
         Visible bones no further than ``tie_ratio`` times the nearest visible
         one are attached too (Pinocchio uses 1.0001).
+    usable : (b,) bool array, optional
+        Bones that may be seen (default all); others are never candidates.
+    tree : igl.AABB, optional
+        A tree already built on the mesh.
 
     Returns
     -------
@@ -151,13 +191,16 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
     if skip is None:
         skip = 0.1 * mean_edge_length(V, F)
     N = _vertex_normals(V, F)
-    tree = igl.AABB()
-    tree.init(V, F)
-    order = np.argsort(D, axis=1, kind="stable")
+    if tree is None:
+        tree = igl.AABB()
+        tree.init(V, F)
+    Dc = D if usable is None else np.where(usable[None, :], D, np.inf)
+    order = np.argsort(Dc, axis=1, kind="stable")
+    n_usable = b if usable is None else int(usable.sum())
     tested = np.zeros((n, b), bool)
     visible = np.zeros((n, b), bool)
     found = np.zeros(n, bool)
-    for k in range(b):  # rounds over candidate rank; each round is one batched ray cast
+    for k in range(n_usable):  # rounds over candidate rank; each round is one batched ray cast
         rows = np.flatnonzero(~found)
         if rows.size == 0:
             break
@@ -169,16 +212,16 @@ def visible_nearest_bones(mesh: Mesh, A: np.ndarray, B: np.ndarray, *, skip: flo
         found[rows[ok]] = True
     unreached = ~found
     dmin = np.where(visible, D, np.inf).min(axis=1)
-    dmin[unreached] = D[unreached].min(axis=1)
+    dmin[unreached] = Dc[unreached].min(axis=1)
     # Ties (Pinocchio's 1.0001 rule): other visible bones about as near.
-    near = (D <= tie_ratio * dmin[:, None]) & ~tested & found[:, None]
+    near = (Dc <= tie_ratio * dmin[:, None]) & ~tested & found[:, None]
     ri, ci = np.nonzero(near)
     if ri.size:
         src = A[ci] + T[ri, ci][:, None] * (B[ci] - A[ci])
         ok = _from_inside(src, V[ri], N[ri]) & ~segments_blocked(V, F, tree, src, V[ri], skip)
         visible[ri[ok], ci[ok]] = True
     attach = visible & (D <= tie_ratio * dmin[:, None])
-    nearest = np.argmin(D, axis=1)
+    nearest = np.argmin(Dc, axis=1)
     attach[np.flatnonzero(unreached), nearest[unreached]] = True
     return attach, dmin, unreached
 
@@ -190,7 +233,7 @@ def heat_weights(
     c: float = 1.0,
     tie_ratio: float = TIE_RATIO,
     skip: float | None = None,
-    fallback: str = "diffuse",
+    fallback: str = "nearest",
     progress=None,
 ) -> SkinningResult:
     """Bone heat skinning weights (Pinocchio, Baran & Popovic 2007).
@@ -198,8 +241,9 @@ def heat_weights(
     Parameters
     ----------
     mesh : Mesh
-        Triangle surface; need not be closed (visibility then only counts the
-        faces that exist).
+        Triangle surface; need not be closed (then there is no inside test:
+        visibility only counts the faces that exist, and the side a segment
+        arrives from is judged by the vertex normal).
     skeleton : Skeleton
         Bones ``skeleton.BE``; point handles (joints on no bone) are ignored.
     c : float
@@ -207,6 +251,11 @@ def heat_weights(
     tie_ratio : float
         Visible bones within this factor of the nearest visible distance are
         attached as well, sharing the source equally.
+    fallback : {"nearest", "diffuse"}
+        Vertices that see no bone: attach them to the nearest bone anyway
+        (default), or give them no heat source so their weights diffuse in
+        from their neighbours (Blender's choice; a connected part where no
+        vertex sees a bone still uses the nearest bone).
     skip : float, optional
         Surface crossings closer than this to a vertex do not hide a bone
         from it (default: a tenth of the mean edge length).
@@ -241,20 +290,49 @@ def heat_weights(
     warnings: list[str] = []
 
     st.start("visibility")
-    attach, dist, unreached = visible_nearest_bones(mesh, A, B, skip=skip, tie_ratio=tie_ratio)
+    import igl
+
+    tree = igl.AABB()
+    tree.init(V, F)
+    used = np.unique(BE)
+    if _closed_oriented(F, mesh.n_vertices):
+        inside = inside_by_parity(tree, V, F, np.vstack([0.5 * (A + B), skeleton.C[used]]))
+    else:  # an open surface has no inside: every bone may be seen
+        inside = np.ones(len(BE) + len(used), bool)
+    joint_in = np.zeros(skeleton.n_joints, bool)
+    joint_in[used] = inside[len(BE) :]
+    usable = inside[: len(BE)] | joint_in[BE[:, 0]] | joint_in[BE[:, 1]]
+    if not usable.any():
+        raise InputError("no bone of the skeleton lies inside the mesh", skeleton.source)
+    out_j = used[~joint_in[used]]
+    if out_j.size:
+        warnings.append(
+            f"{out_j.size} joint(s) lie outside the mesh: {', '.join(str(int(j)) for j in out_j[:10])} (0-based)"
+        )
+    if not usable.all():
+        warnings.append(f"{int((~usable).sum())} bone(s) lie entirely outside the mesh and get no vertices")
+    attach, dist, unreached = visible_nearest_bones(
+        mesh, A, B, skip=skip, tie_ratio=tie_ratio, usable=usable, tree=tree
+    )
     n_unreached = int(unreached.sum())
-    if n_unreached == mesh.n_vertices:
-        raise InputError("no bone of the skeleton lies inside the mesh (no vertex sees a bone from inside)", skeleton.source)
     if n_unreached:
-        warnings.append(f"{n_unreached} vertices see no bone; they are attached to the nearest bone")
+        how = "attached to the nearest bone" if fallback == "nearest" else "weighted by diffusion from their neighbours"
+        warnings.append(f"{n_unreached} vertices see no bone; they are {how}")
 
     st.start("laplacian")
     L = cotmatrix(V, F)
     m = massmatrix(V, F).diagonal()
     floor = 1e-6 * mesh.bbox_diagonal
     H = c / np.maximum(dist, floor) ** 2
-    if fallback == "diffuse":
-        H[unreached] = 0.0
+    if fallback == "diffuse" and unreached.any():
+        # No heat source at unseen vertices; their weights come from their
+        # neighbours, except in a connected part where no vertex sees a bone.
+        from scipy.sparse.csgraph import connected_components
+
+        _, comp = connected_components(L, directed=False)
+        seen_comp = np.zeros(comp.max() + 1, bool)
+        seen_comp[comp[~unreached]] = True
+        H[unreached & seen_comp[comp]] = 0.0
     MH = m * H
     Amat = (-L + sp.diags(MH)).tocsc()
     P = attach / attach.sum(axis=1, keepdims=True)

@@ -33,6 +33,8 @@ MAX_STROKE_POINTS = 5000
 MAX_CANVAS = 8192
 #: largest coordinate accepted anywhere (pixels or model units)
 MAX_COORD = 1e6
+#: most operations replayed from an uploaded session file
+MAX_SESSION_OPERATIONS = 1000
 #: the model operations a client may request through ``POST /api/op``
 OPS = ("add_part", "cut", "merge", "collapse_bone", "split_bone", "move_joint", "pose", "undo", "redo", "clear")
 
@@ -192,9 +194,7 @@ class Studio:
 
     def __init__(self, model_factory=None):
         if model_factory is None:
-            from rigkit.sketch.model import RiggedModel
-
-            model_factory = RiggedModel
+            model_factory = studio_model_class()
         self._factory = model_factory
         self.model = model_factory()
         self.lock = threading.Lock()
@@ -340,13 +340,15 @@ class Studio:
 
     def load_session(self, text: str) -> dict:
         """Replace the model by a replayed session file (JSON text); unchanged on error."""
-        from rigkit.sketch.session import replay
-
         try:
             data = json.loads(text)
         except ValueError as exc:
             raise RequestError(f"session file is not valid JSON ({exc})", "session") from None
-        new = replay(data, source="session file")  # a new model: the current one is untouched on error
+        ops = data.get("operations") if isinstance(data, dict) else None
+        if isinstance(ops, list) and len(ops) > MAX_SESSION_OPERATIONS:
+            raise RequestError(f"session file has {len(ops)} operations; at most {MAX_SESSION_OPERATIONS} are replayed",
+                               "session")
+        new = replay_session(data, self._factory)  # a new model: the current one is untouched on error
         with self.lock:
             self.model = new
             self._redo_depth = 0
@@ -366,7 +368,7 @@ class Studio:
         mesh = Mesh(g.V, g.F, source="import.glb")
         if not len(g.bone_names):
             raise RequestError("the GLB has no skin: import an OBJ with a TGF skeleton instead", "import")
-        skel = skeleton_from_glb(g.bone_heads, g.bone_parents, mesh, "import.glb")
+        skel = skeleton_from_glb(g.bone_heads, g.bone_parents, mesh, "import.glb", g.W)
         return self._import(mesh, skel, g.W)
 
     def import_obj_tgf(self, obj: str, tgf: str | None) -> dict:
@@ -387,10 +389,9 @@ class Studio:
     def _import(self, mesh, skel, W) -> dict:
         mesh.require_closed_manifold("imported mesh")
         new = self._factory()
-        add = getattr(new, "add_rig", None) or getattr(new, "import_rig", None)
-        if add is None:
-            raise RequestError("this version of the sketch library cannot import rigs", "import")
-        add(mesh, skel, W) if W is not None else add(mesh, skel)
+        if not hasattr(new, "add_rig"):
+            raise RequestError("this model cannot import rigs", "import")
+        new.add_rig(mesh, skel, W)
         with self.lock:
             self.model = new
             self._redo_depth = 0
@@ -463,15 +464,17 @@ class Studio:
         return out
 
 
-def skeleton_from_glb(heads, parents, mesh, source):
+def skeleton_from_glb(heads, parents, mesh, source, W=None):
     """The skeleton of a glTF skin written like :func:`rigkit.io.gltf.write_glb` does.
 
     Each skin node is a *bone*, placed at its start joint and parented to
     the bone whose tip it starts from. So bone ``i`` runs from its node to its
-    children's node position; a childless bone's tip is not stored in glTF
-    and is put where the bone, continued along its parent's direction (or
-    towards the mesh centre for a lone root), leaves 80 % of the mesh's extent.
-    Bone order is the skin's, so the file's weights apply unchanged.
+    children's node position. A childless bone's tip is not stored in glTF:
+    it is put at 90 % of the extent, from the head towards their centroid, of
+    the vertices the bone dominates in ``W`` (without weights, or when the
+    bone dominates nothing: along the parent's direction, or towards the mesh
+    centre for a lone root, to 80 % of the mesh's reach). Bone order is the
+    skin's, so the file's weights apply unchanged.
     """
     from rigkit.core.skeleton import Skeleton
 
@@ -479,6 +482,7 @@ def skeleton_from_glb(heads, parents, mesh, source):
     parents = np.asarray(parents, dtype=np.int64)
     b = len(heads)
     tol = 1e-9 * max(mesh.bbox_diagonal, 1e-300)
+    dominant = None if W is None else np.argmax(np.asarray(W), axis=1)
     C: list = []
 
     def joint(x):
@@ -488,6 +492,22 @@ def skeleton_from_glb(heads, parents, mesh, source):
         C.append(np.asarray(x, dtype=np.float64))
         return len(C) - 1
 
+    def leaf_tip(i):
+        h = heads[i]
+        if dominant is not None and (dominant == i).sum() >= 3:
+            X = mesh.V[dominant == i] - h
+            d = X.mean(axis=0)
+            n = float(np.linalg.norm(d))
+            if n > 1e-9 * mesh.bbox_diagonal:
+                d = d / n
+                return h + 0.9 * max(float((X @ d).max()), n) * d
+        p = parents[i]
+        d = h - heads[p] if p >= 0 else mesh.V.mean(axis=0) - h
+        n = float(np.linalg.norm(d))
+        d = d / n if n > 0 else np.array([0.0, 1.0, 0.0])
+        reach = float(((mesh.V - h) @ d).max())
+        return h + 0.8 * max(reach, 1e-3 * mesh.bbox_diagonal) * d
+
     child = np.full(b, -1)
     for i in range(b):
         if parents[i] >= 0 and child[parents[i]] < 0:
@@ -495,14 +515,73 @@ def skeleton_from_glb(heads, parents, mesh, source):
     BE = []
     for i in range(b):
         h = joint(heads[i])
-        if child[i] >= 0:
-            tip = heads[child[i]]
-        else:
-            p = parents[i]
-            d = heads[i] - heads[p] if p >= 0 else mesh.V.mean(axis=0) - heads[i]
-            n = float(np.linalg.norm(d))
-            d = d / n if n > 0 else np.array([0.0, 1.0, 0.0])
-            reach = float(((mesh.V - heads[i]) @ d).max())
-            tip = heads[i] + 0.8 * max(reach, 1e-3 * mesh.bbox_diagonal) * d
-        BE.append((h, joint(tip)))
+        BE.append((h, joint(heads[child[i]] if child[i] >= 0 else leaf_tip(i))))
     return Skeleton(np.asarray(C), np.asarray(BE, dtype=np.int64).reshape(-1, 2), source=source)
+
+
+# ------------------------------------------------------- imported rigs as parts
+_MODEL_CLASS = None
+
+
+def studio_model_class():
+    """:class:`rigkit.sketch.model.RiggedModel` plus :meth:`add_rig` (imported rigs as parts).
+
+    ``add_rig(mesh, skeleton, W=None)`` adds an imported closed mesh and its
+    skeleton as one more part (bone heat weights when ``W`` is None), as an
+    undoable operation ``{"op": "import_rig", "V", "F", "C", "BE", "W"}``
+    that :func:`replay_session` replays. (To move into the sketch library
+    once it has its own import operation.)
+    """
+    global _MODEL_CLASS
+    if _MODEL_CLASS is not None:
+        return _MODEL_CLASS
+    from rigkit.sketch.model import Part, RiggedModel
+
+    class StudioModel(RiggedModel):
+        def add_rig(self, mesh, skeleton, W=None) -> int:
+            from rigkit.core.rig import check_weights
+            from rigkit.sketch.weights import bone_heat
+
+            t = time.perf_counter()
+            mesh.require_closed_manifold("imported mesh")
+            if skeleton.n_bones == 0:
+                raise InputError("the imported skeleton has no bones", "import")
+            if W is None:
+                W = bone_heat(mesh.V, mesh.F, skeleton.C, skeleton.BE)
+            W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "import")
+            W = np.clip(W, 0.0, None)
+            W = W / np.maximum(W.sum(axis=1, keepdims=True), 1e-300)
+            part = Part(mesh=mesh, skeleton=skeleton, W=W)
+            op = {"op": "import_rig", "V": mesh.V.round(7).tolist(), "F": mesh.F.tolist(),
+                  "C": skeleton.C.round(7).tolist(), "BE": skeleton.BE.tolist(), "W": W.round(6).tolist()}
+            self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
+            return len(self.parts) - 1
+
+    _MODEL_CLASS = StudioModel
+    return StudioModel
+
+
+def replay_session(data, factory=None):
+    """A new model from a session object: the library's operations plus ``import_rig``."""
+    from rigkit.core.mesh import Mesh
+    from rigkit.core.skeleton import Skeleton
+    from rigkit.sketch.session import parse_session
+
+    factory = factory or studio_model_class()
+    canvas, ops = parse_session(data, "session file")
+    model = factory(canvas) if isinstance(factory, type) else factory()
+    for k, op in enumerate(ops):
+        src = f"session file: operation {k}"
+        if isinstance(op, dict) and op.get("op") == "import_rig" and hasattr(model, "add_rig"):
+            try:
+                mesh = Mesh(np.asarray(op["V"], dtype=float), np.asarray(op["F"], dtype=np.int64), source=src)
+                skel = Skeleton(np.asarray(op["C"], dtype=float), np.asarray(op["BE"], dtype=np.int64), source=src)
+                W = np.asarray(op["W"], dtype=float) if op.get("W") is not None else None
+            except (KeyError, TypeError, ValueError) as exc:
+                if isinstance(exc, InputError):
+                    raise
+                raise InputError(f"malformed import_rig operation ({exc})", src) from None
+            model.add_rig(mesh, skel, W)
+        else:
+            model.apply(op, src)
+    return model

@@ -1,0 +1,124 @@
+"""The studio's request layer without a server: page views, state encoding, GLB skeletons."""
+
+from __future__ import annotations
+
+import base64
+
+import numpy as np
+import pytest
+
+from rigkit.core.errors import InputError
+from rigkit.sketch.model import Canvas, view_rotation
+from rigkit.web.studio import PageView, Studio, skeleton_from_glb, view
+
+
+def _quat_from_matrix(R):
+    from rigkit.skinning.deform import matrix_to_quat
+
+    return matrix_to_quat(R[None])[0]
+
+
+def test_front_view_at_library_scale_is_identity():
+    c = Canvas(800, 600)
+    pv = PageView(view({"canvas": [800, 600], "quat": [0, 0, 0, 1], "target": [0, 0, 0], "scale": c.S}), c)
+    P = np.array([[0.0, 0.0], [400.0, 300.0], [123.5, 456.25]])
+    assert np.allclose(pv.to_library(P), P)
+    assert pv.library_view is None  # the front view is sent as no view
+
+
+@pytest.mark.parametrize("yaw,pitch,zoom,target", [(30, -20, 1.7, (0.1, -0.2, 0.3)), (-75, 10, 0.6, (0.0, 0.4, -0.1))])
+def test_orbited_zoomed_panned_view_lands_where_drawn(yaw, pitch, zoom, target):
+    """A page pixel and its library pixel name the same world point (up to depth along the view)."""
+    c = Canvas(800, 600)
+    R = view_rotation({"yaw": yaw, "pitch": pitch})
+    page = (1280, 720)
+    scale = zoom * max(page) / 2
+    tgt = np.asarray(target)
+    pv = PageView(view({"canvas": list(page), "quat": _quat_from_matrix(R).tolist(), "target": list(tgt), "scale": scale}), c)
+    rng = np.random.default_rng(0)
+    P = rng.uniform([0, 0], page, size=(20, 2))
+    # the page's orthographic camera: pixel -> world on the plane through the target
+    X = tgt + np.outer((P[:, 0] - page[0] / 2) / scale, R[:, 0]) + np.outer((page[1] / 2 - P[:, 1]) / scale, R[:, 1])
+    L = pv.to_library(P)
+    Y = c.to_world(L, R)  # the library's mapping, camera plane through the origin
+    d = R[:, 2]
+    assert np.allclose(X - np.outer(X @ d, d), Y, atol=1e-9)
+    assert np.allclose(np.asarray(pv.library_view["quat"]), _quat_from_matrix(R), atol=1e-8)
+
+
+def test_view_validation():
+    for bad in ("front", {"quat": [0, 0, 0, 0]}, {"scale": -1}, {"canvas": [0, 10]}, {"eye": [0, 0, 1]},
+                {"target": [0, float("nan"), 0]}, {"quat": [1, 2, 3]}):
+        with pytest.raises(InputError):
+            view(bad)
+
+
+def test_state_encodes_the_model():
+    st = Studio()
+    t = np.linspace(0, 2 * np.pi, 150, endpoint=False)
+    out = st.apply({"op": "add_part", "stroke": np.c_[400 + 150 * np.cos(t), 300 + 60 * np.sin(t)].tolist()})
+    m = st.model
+    V = np.frombuffer(base64.b64decode(out["mesh"]["position"]), "<f4").reshape(-1, 3)
+    F = np.frombuffer(base64.b64decode(out["mesh"]["index"]), "<u4").reshape(-1, 3)
+    assert np.allclose(V, m.mesh.V, atol=1e-6) and np.array_equal(F, m.mesh.F)
+    idx = np.frombuffer(base64.b64decode(out["skin"]["index"]), "<u2").reshape(-1, 4)
+    w = np.frombuffer(base64.b64decode(out["skin"]["weight"]), "<f4").reshape(-1, 4)
+    assert idx.shape == (m.mesh.n_vertices, 4) and np.allclose(w.sum(1), 1, atol=1e-6)
+    assert np.array_equal(np.argmax(m.W, axis=1), idx[np.arange(len(idx)), np.argmax(w, axis=1)])
+    assert out["skeleton"]["bones"] == m.skeleton.tree.BE.tolist()
+    assert out["parts"][0]["joints"] == list(range(m.skeleton.n_joints))
+
+
+def test_glb_skeleton_round_trip(tmp_path):
+    """A GLB written by the library gives back the same bones (leaf tips estimated) and weights."""
+    from rigkit.io.gltf import read_glb
+
+    st = Studio()
+    t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    r = 1 + 0.45 * np.cos(3 * t)  # a three-lobed outline: a branching skeleton
+    st.apply({"op": "add_part", "stroke": np.c_[400 + 170 * r * np.cos(t), 300 + 170 * r * np.sin(t)].tolist()})
+    st.apply({"op": "split_bone", "bone": 0})  # a chain too: bone 0 gets a child
+    m = st.model
+    p = tmp_path / "m.glb"
+    p.write_bytes(m.to_glb())
+    g = read_glb(p)
+    from rigkit.core.mesh import Mesh
+
+    sk = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb")
+    tree = m.skeleton.tree
+    assert sk.n_bones == m.skeleton.n_bones
+    # every bone starts where the original starts; inner bones also end where they ended
+    assert np.allclose(sk.C[sk.BE[:, 0]], m.skeleton.C[tree.BE[:, 0]], atol=1e-6)
+    inner = np.isin(np.arange(sk.n_bones), tree.P)
+    assert inner.any()
+    assert np.allclose(sk.C[sk.BE[inner, 1]], m.skeleton.C[tree.BE[inner, 1]], atol=1e-6)
+    assert g.W.shape == m.W.shape
+    # with the file's weights, the estimated leaf tips lie inside the mesh
+    from rigkit.core.operators import winding_number
+
+    skw = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb", g.W)
+    tips = skw.C[skw.BE[~inner, 1]]
+    assert (np.asarray(winding_number(g.V, g.F, tips)) > 0.5).all()
+
+
+def test_import_obj_tgf_then_save_and_load():
+    """An imported OBJ + TGF becomes an editable, poseable part that survives save/load."""
+    from tests.conftest import EXAMPLES
+
+    st = Studio()
+    out = st.import_obj_tgf((EXAMPLES / "creature.obj").read_text(), (EXAMPLES / "creature.tgf").read_text())
+    m = st.model
+    assert out["mesh"]["closed"] and len(out["skeleton"]["bones"]) == m.skeleton.n_bones > 1
+    assert np.allclose(m.W.sum(axis=1), 1)
+    assert out["can_undo"]
+    # pose it: a bone rotation moves vertices
+    q = np.tile([0.0, 0.0, 0.0, 1.0], (m.skeleton.n_bones, 1))
+    q[1] = [0.0, 0.0, np.sin(0.4), np.cos(0.4)]
+    st.apply({"op": "pose", "rotations": q.tolist()})
+    assert np.abs(m.posed_vertices() - m.mesh.V).max() > 1e-3
+    text = st.session_json()
+    other = Studio()
+    back = other.load_session(text)
+    assert back["mesh"]["position"] == st.state()["mesh"]["position"]
+    assert np.allclose(other.model.W, m.W, atol=1e-5)
+    assert np.allclose(other.model.current_pose(), m.current_pose())
