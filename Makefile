@@ -27,18 +27,25 @@ $(STAMP): pyproject.toml | system
 	$(VENV)/bin/pip install -q -e '.[all,dev]'
 	touch $(STAMP)
 
-$(NPMSTAMP): package.json | system
+$(NPMSTAMP): package.json web/package.json web/package-lock.json | system
 	npm install --no-audit --no-fund --loglevel=error
+	cd web && npm ci --no-audit --no-fund --loglevel=error
 	touch $(NPMSTAMP)
 
-demo: $(STAMP) $(NPMSTAMP)
+# the web studio's front end, built from web/src into src/rigkit/web/static
+WEBSTAMP := src/rigkit/web/static/.built
+$(WEBSTAMP): $(NPMSTAMP) $(wildcard web/src/* web/scripts/*)
+	cd web && npm run build
+	touch $(WEBSTAMP)
+
+demo: $(STAMP)
 	$(VENV)/bin/rigkit demo -o out/demo
 
-test: $(STAMP) $(NPMSTAMP)
+test: $(STAMP) $(WEBSTAMP)
 	$(VENV)/bin/python -m pytest
 
 bench: $(STAMP)
 	$(VENV)/bin/python bench/skinning.py
 
 clean:
-	rm -rf $(VENV) node_modules out
+	rm -rf $(VENV) node_modules web/node_modules src/rigkit/web/static out

@@ -38,7 +38,6 @@ from pathlib import Path
 
 import numpy as np
 
-from rigkit.face.align import procrustes
 from rigkit.face.pipeline import FaceParams, build_face_rig, default_anchors, fit_scans
 from rigkit.face.refine import prior_weights, refine_gradients
 from rigkit.face.synthetic import blendshape_error, load_ict, make_synthetic_actor, naive_copy
@@ -107,8 +106,12 @@ def evaluate(a, title, params):
     for tag, r in (("no guesses", res_n), ("rough guesses", res_g)):
         Rt = np.einsum("bij,bjk->bik", r.rotations, a.rotations)
         ang = np.degrees(np.arccos(np.clip((np.trace(Rt, axis1=1, axis2=2) - 1) / 2, -1, 1)))
-        print(f"\nfit residual per iteration ({tag}): {', '.join(f'{x:.4f}' for x in r.residuals)}; "
-              f"head rotation error max {ang.max():.3f} deg")
+        act = a.weights > 0
+        spur = (r.weights > 0.05) & ~act
+        print(f"\n{tag}: fit residual per iteration {', '.join(f'{x:.4f}' for x in r.residuals)}; "
+              f"head rotation error max {ang.max():.3f} deg; weights: RMS error on the active ones "
+              f"{np.sqrt(np.mean((r.weights[act] - a.weights[act]) ** 2)):.3f}, spurious (> 0.05) "
+              f"{spur.sum() / len(r.weights):.1f} per scan")
     return res_n, t_n, res_g, t_g, out
 
 

@@ -106,6 +106,7 @@ def main(argv=None):
         n = mesh.n_vertices
         Ws, _ = normalize_rows(W[:n], np.argmax(W[:n], 1))
         row["bbw_pu"] = float(np.abs(Ws.sum(1) - 1).max())
+        row["bbw_pu_raw"] = float(np.abs(W[:n].sum(1) - 1).max())
         row["iters"] = int(np.sum(stats["iterations"]))
         if ref:
             row["bbw_agree"] = float((np.argmax(R, 1) == np.argmax(Ws, 1)).mean())
@@ -118,13 +119,14 @@ def main(argv=None):
             row["diff_raw"] = float(np.abs(W - Wi).max())
             Wi_s = Wi[:n] / Wi[:n].sum(1, keepdims=True)
             row["diff_norm"] = float(np.abs(Ws - Wi_s).max())
-            row["igl_pu"] = float(np.abs(Wi.sum(1) - 1).max())
+            row["igl_pu"] = float(np.abs(Wi[:n].sum(1) - 1).max())  # surface vertices, as returned
+            row["igl_pu_all"] = float(np.abs(Wi.sum(1) - 1).max())  # all tet vertices
             row["igl_range"] = (float(Wi.min()), float(Wi.max()))
             print(f"[{name}] igl.bbw {row['igl']:.2f}s speed-up {row['speedup']:.1f}x", flush=True)
         rows.append(row)
 
     print()
-    print("| rig | vertices | bones | heat s | naive heat s | heat speed-up | tet s (tet verts) | bbw solve s | igl.bbw s | bbw speed-up | max abs(W - W_igl) | PU error ours / igl |")
+    print("| rig | vertices | bones | heat s | naive heat s | heat speed-up | tet s (tet verts) | bbw solve s | igl.bbw s | bbw speed-up | max abs(W - W_igl) | surface PU error ours / igl |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         tet = f"{r['tet']:.2f} ({r['tet_n']})" if "tet" in r else "—"
@@ -142,7 +144,11 @@ def main(argv=None):
         if "bbw_agree" in r:
             extra.append(f"bbw {100 * r['bbw_agree']:.1f} %")
         if "diff_norm" in r:
-            extra.append(f"max diff vs row-normalised igl {r['diff_norm']:.1e}; igl range [{r['igl_range'][0]:.1e}, {r['igl_range'][1]:.6f}]")
+            extra.append(
+                f"max diff vs row-normalised igl {r['diff_norm']:.1e}; igl range [{r['igl_range'][0]:.1e}, "
+                f"{r['igl_range'][1]:.6f}]; igl row-sum error on all tet vertices {r['igl_pu_all']:.1e}; "
+                f"ours before row scaling {r['bbw_pu_raw']:.1e}"
+            )
         extra.append(f"heat unreached vertices {r['unreached']}, heat vs naive max diff {r['heat_diff']:.1e}")
         if "iters" in r:
             extra.append(f"active-set steps (all bones) {r['iters']}")

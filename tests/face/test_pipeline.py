@@ -4,7 +4,7 @@ import pytest
 from rigkit.core.errors import InputError
 from rigkit.face.combos import split_asymmetric, split_weights
 from rigkit.face.pipeline import FaceParams, build_face_rig
-from rigkit.face.synthetic import GenericModel, make_synthetic_actor
+from rigkit.face.synthetic import GenericModel, blendshape_error, make_synthetic_actor, naive_copy
 
 
 def rel(A, B):
@@ -117,3 +117,47 @@ def test_bad_arrays(toy):
         build_face_rig(g, g.neutral, np.zeros((0, g.n_vertices, 3)))
     with pytest.raises(InputError):
         FaceParams(beta=-1.0)
+
+
+def test_beta_and_closeness_schedules():
+    p = FaceParams(iterations=3, beta=0.5, beta_final=0.005, closeness=10.0, closeness_final=0.1)
+    assert np.allclose([p.schedule("beta", i) for i in (1, 2, 3)], [0.5, 0.05, 0.005])
+    assert np.allclose([p.schedule("closeness", i) for i in (0, 1, 2, 3)], [10.0, 10 ** (1 / 3), 10 ** (-1 / 3), 0.1])
+    assert FaceParams(iterations=1, beta=0.5, beta_final=0.01).schedule("beta", 1) == 0.01  # last = final
+    assert FaceParams(beta=0.2, beta_final=None).schedule("beta", 3) == 0.2
+    with pytest.raises(InputError):
+        FaceParams(beta_final=0.0)
+
+
+@pytest.fixture(scope="module")
+def ict_session(ict):
+    """A realistic capture session on 24 ICT shapes (brows, cheeks, eyes, jaw, smile, pucker, funnel)."""
+    keep = ("brow", "cheek", "eyeBlink", "eyeWide", "jaw", "mouthSmile", "mouthPucker", "mouthFunnel")
+    sel = [i for i, nm in enumerate(ict.rig.names) if nm.startswith(keep)]
+    g = ict.rig.replace(deltas=ict.rig.deltas[sel], names=[ict.rig.names[i] for i in sel])
+    model = GenericModel(g, ict.identity_deltas, ict.rigid)
+    return make_synthetic_actor(model, seed=1, n_scans=12, n_holdout=4)
+
+
+def test_realistic_session_refined_error_under_half_of_naive(ict_session):
+    a = ict_session
+    guesses = np.where(a.requested > 0, 1.0, np.nan)  # the expressions the actor was asked for
+    res = build_face_rig(a.generic, a.neutral, a.scans, rigid=a.rigid, weights_init=guesses)
+    naive = blendshape_error(naive_copy(a.generic, a.neutral), a.true_deltas)
+    transfer = blendshape_error(res.prior_deltas, a.true_deltas)
+    refined = blendshape_error(res.rig.deltas, a.true_deltas)
+    # (transfer alone is about as far from the truth as the naive copy here: ICT's identities change the
+    # expressions by a few per cent, the actor-specific changes by 30 %)
+    assert refined < 0.5 * naive and refined < 0.5 * transfer
+    # the fit converges: the residual falls every iteration, towards the noise level
+    r = res.residuals
+    assert all(r[i + 1] < r[i] for i in range(len(r) - 1)) and res.iterations_run == 3
+    diag = float(np.linalg.norm(a.neutral.max(0) - a.neutral.min(0)))
+    assert r[-1] < 3 * 1e-4 * diag * np.sqrt(3)
+    # held-back scans are explained better by the refined rig than by the transferred one
+    from rigkit.face.pipeline import fit_scans
+
+    def held(D):
+        return np.sqrt(np.mean(fit_scans(a.neutral, D, a.holdout_scans, a.rigid, res.params)[3] ** 2))
+
+    assert held(res.rig.deltas) < 0.5 * held(res.prior_deltas)

@@ -53,3 +53,22 @@ def test_bad_input(shapes):
         fit_weights(shapes, shapes[:1], sparseness=0.1, solver="lsq_linear")
     with pytest.raises(InputError):
         fit_weights(shapes, shapes[:1], closeness=1.0, guesses=np.zeros((2, 2)))
+
+
+def test_refit_removes_the_l1_shrinkage_and_support_holds_zeros(shapes):
+    k = len(shapes)
+    W = np.zeros((2, k))
+    W[0, [1, 5]] = [0.7, 0.5]
+    W[1, [2]] = 0.8
+    Y = np.tensordot(W, shapes, axes=(1, 0))
+    shrunk = fit_weights(shapes, Y, sparseness=0.1)
+    assert np.abs(shrunk - W).max() > 0.02  # the L1 term biases the active weights down
+    relaxed = fit_weights(shapes, Y, sparseness=0.1, refit=True)
+    assert np.abs(relaxed - W).max() < 1e-4
+    # a support keeps the other weights at zero and equals the fit on those shapes alone
+    support = np.zeros((2, k), bool)
+    support[:, [1, 2, 5, 7]] = True
+    Ys = Y + 0.3 * shapes[0]  # shape 0 would explain this, but it is not allowed
+    Ws = fit_weights(shapes, Ys, support=support)
+    assert (Ws[:, ~support[0]] == 0).all()
+    assert np.allclose(Ws[:, support[0]], fit_weights(shapes[support[0]], Ys), atol=1e-6)

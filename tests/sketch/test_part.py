@@ -65,3 +65,13 @@ def test_outlines_with_holes_are_refused(name):
     loops = read_cdt_outline(DATA / "sketches" / "cdt" / f"{name}.txt")
     with pytest.raises(InputError, match="loops"):
         stroke_from_loops(loops, name)
+
+
+def test_back_and_forth_stroke_is_refused_and_model_unchanged():
+    from rigkit.sketch import RiggedModel
+
+    m = RiggedModel()
+    stroke = [[100 + i, 100 + i] for i in range(50)] + [[150 - i, 150 - i] for i in range(50)]
+    with pytest.raises(InputError, match="no area"):
+        m.add_part(stroke)
+    assert len(m.parts) == 0

@@ -102,3 +102,11 @@ def test_joint_outside_the_mesh_warns_and_weights_stay_valid(data_dir):
     assert outside and "6" in outside[0] and "19" in outside[0]
     assert np.abs(r.W.sum(1) - 1).max() < 1e-12
     assert r.W.min() >= 0 and r.W.max() <= 1 and np.isfinite(r.W).all()
+
+
+def test_skeleton_entirely_outside_is_an_input_error():
+    s = trimesh.creation.icosphere(subdivisions=2)
+    mesh = Mesh(s.vertices, s.faces)
+    sk = Skeleton([[3.0, 0, 0], [4.0, 0, 0]], [[0, 1]])
+    with pytest.raises(InputError, match="no bone of the skeleton lies inside"):
+        bbw_weights(mesh, sk)

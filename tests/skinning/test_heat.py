@@ -136,3 +136,13 @@ def test_open_surface_is_accepted():
     r = heat_weights(tube, sk)
     assert np.abs(r.W.sum(1) - 1).max() < 1e-12
     np.testing.assert_allclose(r.W[mirror[:n_side], 0], r.W[:, 1], atol=1e-8)
+
+
+def test_vertex_on_no_face_gets_its_nearest_bone():
+    mesh, _ = two_bone_cylinder(rings=6, sides=12)
+    V = np.vstack([mesh.V, [[0.8, 0.0, 0.0]]])  # a stray point near bone 1
+    stray = Mesh(V, mesh.F)
+    sk = Skeleton([[-0.9, 0, 0], [0, 0, 0], [0.9, 0, 0]], [[0, 1], [1, 2]])
+    r = heat_weights(stray, sk)
+    np.testing.assert_allclose(r.W[-1], [0.0, 1.0])
+    np.testing.assert_allclose(r.W[:-1], heat_weights(mesh, sk).W, atol=1e-12)

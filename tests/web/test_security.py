@@ -117,8 +117,6 @@ def test_malformed_requests_are_refused_and_model_unchanged(server):
     assert status == 200 and st["mesh"] is None and st["can_redo"]
 
 
-@pytest.mark.xfail(reason="sketch library: prepare_outline raises ValueError (not InputError) on a "
-                          "back-and-forth stroke enclosing no area", strict=False)
 def test_zero_area_stroke_is_refused(server):
     sid = with_part(server)
     before = snapshot(server, sid)

@@ -65,7 +65,7 @@ async function api(path, { method = 'GET', json, body, label } = {}) {
 // ------------------------------------------------------------------- scene
 const canvas = $('view3d');
 const overlay = $('overlay');
-const octx = overlay.getContext('2d');
+const octx = overlay.getContext('2d', { willReadFrequently: true }); // a CPU canvas: cheap to composite with a software GL
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
 renderer.setPixelRatio(1);
 const scene = new THREE.Scene();
@@ -372,22 +372,29 @@ function pointerPx(e) {
 // The stroke is painted once per frame from the current state (so a stale
 // stroke can never stay on screen), incrementally while drawing (only the new
 // segments: a small repainted area keeps compositing cheap).
-let drawnUpTo = 0, overlayQueued = false;
+let drawnUpTo = 0, overlayQueued = false, inked = false;
+// resetting the bitmap (not clearRect, which headless software canvases have been seen to skip)
+function clearOverlay() {
+  if (inked) { overlay.width = overlay.width; inked = false; }
+  drawnUpTo = 0;
+}
 function drawOverlay(final = false) {
-  if (final) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; }
+  if (final) clearOverlay();
   if (overlayQueued) return;
   overlayQueued = true;
   requestAnimationFrame(paintOverlay);
 }
 function paintOverlay() {
   overlayQueued = false;
-  if (!stroke) { octx.clearRect(0, 0, overlay.width, overlay.height); drawnUpTo = 0; return; }
+  if (!stroke) { clearOverlay(); return; }
+  inked = true;
   octx.strokeStyle = mode === 'cut' ? '#ff6b6b' : '#7fd4ff';
   octx.lineWidth = 2;
   octx.lineCap = 'round';
   if (mode === 'cut') { // a straight line from the press point
     const a = stroke[0], b = stroke[stroke.length - 1];
-    octx.clearRect(0, 0, overlay.width, overlay.height);
+    overlay.width = overlay.width;
+    octx.strokeStyle = '#ff6b6b'; octx.lineWidth = 2; octx.lineCap = 'round';
     octx.beginPath(); octx.moveTo(a[0], a[1]); octx.lineTo(b[0], b[1]); octx.stroke();
     return;
   }

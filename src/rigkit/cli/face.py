@@ -13,11 +13,14 @@ file formats:
   --samples DIR        one OBJ per scan, same vertices and faces, any head pose
   --stationary-mask,   JSON list of 0-based vertex indices ([12, 13, 99]) or a text
   --rigid-mask FILE    file of whitespace/comma separated 0-based indices (# comments)
-  --weights-init FILE  JSON {"scan": {"shape": weight in [0, 1]}} (scan = OBJ stem)
+  --weights-init FILE  JSON {"scan": {"shape": weight in [0, 1]}} (scan = OBJ stem); by
+                       default a scan listed there uses only the shapes listed for it
+                       (exclusive_guesses), e.g. the expression the actor was asked for
   --combos FILE        JSON {"comboName": ["shapeA", "shapeB", ...]}
   --keep FILE          JSON list or text file (one per line) of shapes not to optimise
-  --settings FILE      TOML or JSON with any FaceParams key: iterations, beta, kappa,
-                       theta, sparseness, closeness, tolerance, rigid_threshold,
+  --settings FILE      TOML or JSON with any FaceParams key: iterations, beta, beta_final,
+                       kappa, theta, sparseness, closeness, closeness_final,
+                       refit_weights, exclusive_guesses, tolerance, rigid_threshold,
                        split_asymmetric, split_width, chunk, weight_solver
 outputs (in -o OUTDIR): neutral.obj, <shape>.obj and <combo>.obj (input polygons kept),
   rig.glb (morph targets), weights.json (per scan: weights, rotation R and translation t

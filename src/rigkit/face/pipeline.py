@@ -80,7 +80,7 @@ class FaceParams:
     theta: float = 2.0
     sparseness: float = 0.1
     closeness: float = 0.1
-    closeness_final: float | None = None
+    closeness_final: float | None = 0.01
     refit_weights: bool = True
     exclusive_guesses: bool = True
     tolerance: float = 1e-3

@@ -5,7 +5,10 @@ the face pipeline is checked against actors synthesised from a generic model
 (ICT-FaceKit by default): the actor's neutral is the generic neutral plus a
 random combination of identity modes, its "true" blendshapes are the generic
 ones transferred onto it plus smooth actor-specific changes, and its scans are
-exact mixes of the true blendshapes, moved rigidly, plus noise.
+a capture session (one requested expression per scan, few shapes at strong
+weights) made from the true blendshapes, moved rigidly, plus noise. See
+:func:`make_synthetic_actor` for every choice and :func:`blendshape_error` for
+the metric.
 """
 
 from __future__ import annotations
@@ -149,13 +152,13 @@ def expression_units(names) -> list[list[int]]:
 def unit_regions(rig: BlendshapeRig, units) -> np.ndarray:
     """Which half of the face each unit acts on: True for the upper face (brows, eyes), False for the lower.
 
-    A unit is "upper" when its motion-weighted mean height (y) lies above the
-    motion-weighted mean height of all the shapes together.
+    A unit's height is the motion-weighted mean ``y`` of its vertices; units
+    above the middle of the range of those heights are "upper".
     """
     nrm = np.linalg.norm(rig.deltas, axis=2)  # (k, n)
     y = rig.neutral[:, 1]
-    mid = float(np.sum(nrm * y) / max(np.sum(nrm), 1e-300))
-    return np.array([float(np.sum(nrm[u] * y) / max(np.sum(nrm[u]), 1e-300)) > mid for u in units])
+    h = np.array([float(np.sum(nrm[u] * y) / max(np.sum(nrm[u]), 1e-300)) for u in units])
+    return h > 0.5 * (h.min() + h.max())
 
 
 def _expression_weights(units, upper, k, n_scans, total, active, weight_range, one_sided, second, leak, rng):
@@ -241,10 +244,14 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     kind : {"expressions", "mixes"}
         ``expressions`` (default, the realistic set-up): every scan performs
         one expression unit (a ``X_L``/``X_R`` pair, or a single shape), with
-        probability 0.3 a second one, at most ``active`` shapes in all; a pair
-        is performed on one side only with probability ``one_sided``. Every
-        unit is performed in some fitting scan when there are enough scans
-        (units are dealt out in a random order). ``mixes``: random mixes of
+        probability ``second`` a second one from the other half of the face
+        (:func:`unit_regions`), at most ``active`` shapes in all; a pair is
+        performed on one side only with probability ``one_sided``. Every unit
+        is performed in some fitting scan: units are dealt out in a random
+        order, and when there are more units than scans, a scan given two gets
+        an upper-face and a lower-face one (a capture protocol combines
+        expressions that do not interfere, as FACS's upper and lower action
+        units). Held-back scans draw their units at random. ``mixes``: random mixes of
         exactly ``active`` shapes at weights in [0.2, 1] (the earlier set-up;
         far harder, and unlike a capture session).
     weight_range : (float, float)

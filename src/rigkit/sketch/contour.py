@@ -197,6 +197,8 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
                 source,
             )
         polys = regions[0][1]
+        if not polys:
+            raise InputError("stroke encloses no area after removing self-intersections", source)
         outer = max(polys, key=lambda p: abs(signed_area(p)))
         holes = [p for p in polys if p is not outer]
         hole_area = sum(abs(signed_area(p)) for p in holes)

@@ -15,7 +15,7 @@ Step 4 is our own solver (:func:`bbw_solve`): one Cholesky factorisation of
 the free block gives the unconstrained biharmonic weights of all bones at
 once; the bounds are then enforced per bone by a primal-dual active-set
 method started from that solution, whose systems are factorised with CHOLMOD.
-It agrees with ``igl.bbw`` to solver tolerance and is faster (see
+It agrees with ``igl.bbw`` to solver tolerance (about 1e-4) and is faster (see
 ``bench/skinning.py``).
 """
 
@@ -24,7 +24,6 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
-import time
 
 import numpy as np
 import scipy.sparse as sp
@@ -35,6 +34,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import HAVE_CHOLMOD, factorize
 from rigkit.skinning.weights import (
     SkinningResult,
+    Stages,
     check_inputs,
     mean_edge_length,
     normalize_rows,
@@ -43,31 +43,6 @@ from rigkit.skinning.weights import (
 
 #: Default TetGen radius-edge quality bound (TetGen's own default).
 TET_QUALITY = 2.0
-
-
-class _Stages:
-    def __init__(self, progress):
-        self.progress = progress
-        self.timings: dict[str, float] = {}
-        self._name = None
-        self._t = 0.0
-        self._t0 = time.perf_counter()
-
-    def start(self, name: str) -> None:
-        self.stop()
-        if self.progress is not None:
-            self.progress(name)
-        self._name, self._t = name, time.perf_counter()
-
-    def stop(self) -> None:
-        if self._name is not None:
-            self.timings[self._name] = self.timings.get(self._name, 0.0) + time.perf_counter() - self._t
-            self._name = None
-
-    def finish(self) -> dict:
-        self.stop()
-        self.timings["total"] = time.perf_counter() - self._t0
-        return self.timings
 
 
 # --------------------------------------------------------------------------- domain
@@ -171,6 +146,8 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
     d2 = np.asarray(tree.squared_distance(V, F, P)[0]).ravel()
     far = d2 > (0.25 * h) ** 2
     keep = inside & far
+    if not inside.any():
+        raise InputError("no bone of the skeleton lies inside the mesh", skeleton.source)
     warnings: list[str] = []
     out_joints = used[~inside[: len(used)]]
     if out_joints.size:
@@ -333,7 +310,7 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=200):
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-6, max_iter=400):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
@@ -398,7 +375,7 @@ def bbw_solve(
     b: np.ndarray,
     bc: np.ndarray,
     *,
-    tol: float = 1e-7,
+    tol: float = 1e-6,
     max_iter: int = 400,
     workers: int | None = None,
     progress=None,
@@ -414,7 +391,8 @@ def bbw_solve(
         Their values.
     tol : float
         Active-set tolerance on bound violations and on diagonal-scaled
-        multipliers.
+        multipliers. The default 1e-6 leaves the weights within about 1e-4
+        of the exact minimiser (measured on the hand against tol=1e-8).
     max_iter : int
         Active-set iterations per weight function.
     workers : int, optional
@@ -428,7 +406,7 @@ def bbw_solve(
         ``iterations`` per weight, ``converged``, and stage times
         ``operators``, ``unconstrained``, ``bounds``.
     """
-    st = _Stages(progress)
+    st = Stages(progress)
     st.start("operators")
     N, m = TV.shape[0], bc.shape[1]
     Q = biharmonic_operator(TV, TT)
@@ -475,7 +453,7 @@ def bbw_weights(
     *,
     samples_per_bone: int | None = None,
     tet_quality: float | None = TET_QUALITY,
-    tol: float = 1e-7,
+    tol: float = 1e-6,
     max_iter: int = 400,
     progress=None,
 ) -> SkinningResult:
@@ -511,7 +489,7 @@ def bbw_weights(
         outside the mesh, or a surface TetGen cannot tetrahedralise.
     """
     check_inputs(mesh, skeleton, "BBW")
-    st = _Stages(progress)
+    st = Stages(progress)
     st.start("tetrahedralize")
     TV, TT, b, bc, warnings = tetrahedralize_with_bones(
         mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality

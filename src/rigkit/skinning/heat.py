@@ -14,7 +14,6 @@ is factorised once.
 
 from __future__ import annotations
 
-import time
 
 import numpy as np
 import scipy.sparse as sp
@@ -26,6 +25,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
 from rigkit.skinning.weights import (
     SkinningResult,
+    Stages,
     check_inputs,
     mean_edge_length,
     normalize_rows,
@@ -34,33 +34,6 @@ from rigkit.skinning.weights import (
 
 #: Pinocchio counts every visible bone within this factor of the nearest one.
 TIE_RATIO = 1.0001
-
-
-class _Stages:
-    """Times named stages and reports them to an optional progress callback."""
-
-    def __init__(self, progress):
-        self.progress = progress
-        self.timings: dict[str, float] = {}
-        self._name = None
-        self._t = 0.0
-        self._t0 = time.perf_counter()
-
-    def start(self, name: str) -> None:
-        self.stop()
-        if self.progress is not None:
-            self.progress(name)
-        self._name, self._t = name, time.perf_counter()
-
-    def stop(self) -> None:
-        if self._name is not None:
-            self.timings[self._name] = self.timings.get(self._name, 0.0) + time.perf_counter() - self._t
-            self._name = None
-
-    def finish(self) -> dict:
-        self.stop()
-        self.timings["total"] = time.perf_counter() - self._t0
-        return self.timings
 
 
 def _vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -283,7 +256,7 @@ def heat_weights(
         raise InputError(f"fallback must be 'diffuse' or 'nearest', got {fallback!r}", "fallback")
     if not c > 0 or not np.isfinite(c):
         raise InputError(f"heat weight c must be a positive number, got {c}", "c")
-    st = _Stages(progress)
+    st = Stages(progress)
     V, F = mesh.V, mesh.F
     BE = skeleton.BE
     A, B = skeleton.C[BE[:, 0]], skeleton.C[BE[:, 1]]
@@ -334,6 +307,9 @@ def heat_weights(
         seen_comp[comp[~unreached]] = True
         H[unreached & seen_comp[comp]] = 0.0
     MH = m * H
+    # Vertices on no face (massless, no Laplacian row) simply take their source.
+    loose = np.bincount(F.ravel(), minlength=mesh.n_vertices) == 0
+    MH[loose] = 1.0
     Amat = (-L + sp.diags(MH)).tocsc()
     P = attach / attach.sum(axis=1, keepdims=True)
 

@@ -8,6 +8,7 @@ the systems above call.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -74,6 +75,35 @@ class SkinningResult:
             if k != "total":
                 out[f"time_{k}_s"] = float(v)
         return out
+
+
+class Stages:
+    """Times named stages and reports each to an optional ``progress(name)`` callback."""
+
+    def __init__(self, progress=None):
+        self.progress = progress
+        self.timings: dict[str, float] = {}
+        self._name = None
+        self._t = 0.0
+        self._t0 = time.perf_counter()
+
+    def start(self, name: str) -> None:
+        """End the running stage (if any) and start ``name``."""
+        self.stop()
+        if self.progress is not None:
+            self.progress(name)
+        self._name, self._t = name, time.perf_counter()
+
+    def stop(self) -> None:
+        if self._name is not None:
+            self.timings[self._name] = self.timings.get(self._name, 0.0) + time.perf_counter() - self._t
+            self._name = None
+
+    def finish(self) -> dict:
+        """Stop and return the timings, with ``total`` since construction."""
+        self.stop()
+        self.timings["total"] = time.perf_counter() - self._t0
+        return self.timings
 
 
 def normalize_rows(W: np.ndarray, fallback: np.ndarray) -> tuple[np.ndarray, int]:
