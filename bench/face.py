@@ -74,8 +74,9 @@ def evaluate(a, title, params):
     guesses = np.where(a.requested > 0, 1.0, np.nan)
     res_n, t_n = timed(g, a.neutral, a.scans, params, rigid=a.rigid)
     res_g, t_g = timed(g, a.neutral, a.scans, params, rigid=a.rigid, weights_init=guesses)
-    oracle = build_face_rig(g, a.neutral, a.scans, FaceParams(closeness=100.0, exclusive_guesses=False),
-                            rigid=a.rigid, weights_init=a.weights)
+    # the oracle is held at the true weights (and their support) in every iteration
+    oracle = build_face_rig(g, a.neutral, a.scans, FaceParams(closeness=100.0, closeness_final=100.0),
+                            rigid=a.rigid, weights_init=np.where(a.weights > 0, a.weights, np.nan))
 
     def holdout(deltas):
         _, _, _, r = fit_scans(a.neutral, deltas, a.holdout_scans, a.rigid, params)
@@ -87,7 +88,7 @@ def evaluate(a, title, params):
         ("deformation transfer only", res_n.prior_deltas),
         ("refined, no weight guesses", res_n.rig.deltas),
         ("refined, rough guesses (requested shapes at 1)", res_g.rig.deltas),
-        ("refined, oracle: true weights as guesses (closeness 100)", oracle.rig.deltas),
+        ("refined, oracle: true weights as guesses (closeness 100 throughout)", oracle.rig.deltas),
     ]
     e0, o0 = blendshape_error(naive, a.true_deltas), blendshape_error(naive, a.true_deltas, obs)
     diag = float(np.linalg.norm(a.neutral.max(0) - a.neutral.min(0)))

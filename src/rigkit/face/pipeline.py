@@ -79,8 +79,8 @@ class FaceParams:
     kappa: float = 0.1
     theta: float = 2.0
     sparseness: float = 0.1
-    closeness: float = 0.1
-    closeness_final: float | None = 0.01
+    closeness: float = 0.01
+    closeness_final: float | None = None
     refit_weights: bool = True
     exclusive_guesses: bool = True
     tolerance: float = 1e-3
@@ -416,7 +416,8 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
     for it in range(1, params.iterations + 1):
         with timer.stage("refine gradients"):
             G = R[:, None] @ Fraw - eye
-            D = refine_gradients(W, G, Dstar, params.schedule("beta", it), params.kappa, params.theta, free=free, chunk=params.chunk)
+            D = refine_gradients(W, G, Dstar, params.schedule("beta", it), params.kappa, params.theta, free=free,
+                                 chunk=params.chunk)
         with timer.stage("positions"):
             deltas = op.solve(D)
             deltas[~free] = prior[~free]

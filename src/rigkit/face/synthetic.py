@@ -219,7 +219,8 @@ def _mix_weights(k, n_scans, total, active, rng):
 
 def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, n_holdout: int = 6,
                          identity_scale: float = 1.0, change: float = 0.3, active: int = 4,
-                         kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2, second: float = 0.3,
+                         kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2,
+                         second: float = 0.3,
                          leak: float = 0.25,
                          rotation_deg: float = 10.0, translation: float = 0.05, noise: float = 1e-4,
                          ) -> SyntheticActor:

@@ -15,7 +15,7 @@ Step 4 is our own solver (:func:`bbw_solve`): one Cholesky factorisation of
 the free block gives the unconstrained biharmonic weights of all bones at
 once; the bounds are then enforced per bone by a primal-dual active-set
 method started from that solution, whose systems are factorised with CHOLMOD.
-It agrees with ``igl.bbw`` to solver tolerance (about 1e-4) and is faster (see
+It agrees with ``igl.bbw`` to solver tolerance (below 1e-3) and is faster (see
 ``bench/skinning.py``).
 """
 
@@ -310,7 +310,7 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-6, max_iter=400):
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
@@ -375,7 +375,7 @@ def bbw_solve(
     b: np.ndarray,
     bc: np.ndarray,
     *,
-    tol: float = 1e-6,
+    tol: float = 1e-7,
     max_iter: int = 400,
     workers: int | None = None,
     progress=None,
@@ -391,8 +391,9 @@ def bbw_solve(
         Their values.
     tol : float
         Active-set tolerance on bound violations and on diagonal-scaled
-        multipliers. The default 1e-6 leaves the weights within about 1e-4
-        of the exact minimiser (measured on the hand against tol=1e-8).
+        multipliers. With the default 1e-7 the weights agreed with
+        ``igl.bbw`` to within 4e-4 on the shared rigs; 1e-6 was measured to
+        drift to 3e-2 on cheburashka.
     max_iter : int
         Active-set iterations per weight function.
     workers : int, optional
@@ -453,7 +454,7 @@ def bbw_weights(
     *,
     samples_per_bone: int | None = None,
     tet_quality: float | None = TET_QUALITY,
-    tol: float = 1e-6,
+    tol: float = 1e-7,
     max_iter: int = 400,
     progress=None,
 ) -> SkinningResult:
