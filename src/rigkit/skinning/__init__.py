@@ -4,12 +4,18 @@ from rigkit.skinning.bbw import bbw_solve, bbw_weights, tetrahedralize_with_bone
 from rigkit.skinning.heat import heat_weights
 from rigkit.skinning.weights import METHODS, SkinningResult, compute_weights
 
-# Posing (rigkit.skinning.deform) is exported below by its author.
+from rigkit.skinning.deform import dqs, forward_kinematics, lbs, pose_vertices, posed_joints, read_pose
 
 __all__ = [
     "METHODS",
     "SkinningResult",
     "bbw_solve",
+    "dqs",
+    "forward_kinematics",
+    "lbs",
+    "pose_vertices",
+    "posed_joints",
+    "read_pose",
     "bbw_weights",
     "compute_weights",
     "heat_weights",
