@@ -153,6 +153,8 @@ class BodyLimit:
             except ValueError:
                 return await _send_error(send, 400, "invalid Content-Length")
             if n > limit:
+                if n <= DRAIN_FACTOR * limit:
+                    await _drain(receive, DRAIN_FACTOR * limit)
                 return await _send_error(send, 413, f"request body of {n} bytes exceeds the limit of {limit} bytes")
         # read (at most limit + 1 bytes of) the body up front, then replay it
         chunks, size, more = [], 0, True
@@ -163,6 +165,8 @@ class BodyLimit:
             body = msg.get("body", b"")
             size += len(body)
             if size > limit:
+                if more:
+                    await _drain(receive, DRAIN_FACTOR * limit - size)
                 return await _send_error(send, 413, f"request body exceeds the limit of {limit} bytes")
             chunks.append(body)
             more = msg.get("more_body", False)
@@ -177,6 +181,24 @@ class BodyLimit:
             return await receive()
 
         return await self.app(scope, replay, send)
+
+
+#: a body over the limit but within this many times it is read and discarded
+#: before the 413 goes out, so ordinary clients (which send the whole body
+#: before reading the answer) see the 413 instead of a reset connection;
+#: anything larger is answered at once
+DRAIN_FACTOR = 8
+
+
+async def _drain(receive, budget: int) -> None:
+    """Read and discard at most ``budget`` more bytes of the request body."""
+    while budget > 0:
+        msg = await receive()
+        if msg["type"] == "http.disconnect":
+            return
+        budget -= len(msg.get("body", b""))
+        if not msg.get("more_body", False):
+            return
 
 
 async def _send_error(send, status: int, message: str):
