@@ -46,8 +46,9 @@ def test_face_command_writes_the_rig(face_dirs, tmp_path):
     rc = main(_args(d, out, "--combos", str(tmp_path / "combos.json"), "--rigid-mask", str(tmp_path / "rigid.txt"),
                     "--weights-init", str(tmp_path / "guess.json"), "--keep", str(tmp_path / "keep.json"),
                     "--settings", str(tmp_path / "settings.toml"), "--iterations", "2", "--debug",
-                    "--json", str(tmp_path / "stats.json")))
+                    "--json", str(tmp_path / "stats.json"), "--png", str(tmp_path / "face.png")))
     assert rc == 0
+    assert (tmp_path / "face.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     names = list(d["actor"].generic.names)
     for name in names + ["neutral", "smileBoth"]:
         m = read_mesh(out / f"{name}.obj")

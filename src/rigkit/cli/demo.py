@@ -46,7 +46,7 @@ def steps(out: Path) -> list[tuple[str, list[str]]]:
         s.append((
             "personalised facial rig from a toy generic rig, an actor and 8 scans",
             ["face", "--generic", f"{face}/input/generic", "--target", f"{face}/input/actor.obj",
-             "--samples", f"{face}/input/scans", "-o", f"{face}/rig", "--json", f"{face}/stats.json"],
+             "--samples", f"{face}/input/scans", "-o", f"{face}/rig", "--png", f"{face}/face.png", "--json", f"{face}/stats.json"],
         ))
     return s
 

@@ -52,6 +52,7 @@ def register(sub):
     p.add_argument("--iterations", type=int, metavar="N", help="refinement iterations (overrides settings)")
     p.add_argument("--debug", action="store_true", help="write the shapes of every iteration as OBJ")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
+    p.add_argument("--png", metavar="FIG.png", help="figure: the shapes refinement changed most, before / after")
     p.set_defaults(func=run)
 
 
@@ -118,6 +119,10 @@ def run(args) -> int:
                 write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
             write_json(out / "weights.json", res.weights_dict())
             glb = _write_glb(out / "rig.glb", mesh, res)
+        if args.png:
+            from rigkit.viz.face import plot_face_rig
+
+            plot_face_rig(args.png, res.rig.neutral, mesh.F, res.prior_deltas, res.rig.deltas, res.rig.names)
     finally:
         prog.close()
     stats = res.to_dict()
