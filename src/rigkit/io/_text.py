@@ -12,14 +12,8 @@ MAX_FILE_BYTES = 2 * 1024**3
 
 def read_text(path) -> str:
     """Read a text file, with clear errors for missing, empty or huge files."""
-    p = Path(path)
-    if not p.exists():
-        raise InputError("file does not exist", p)
-    if p.is_dir():
-        raise InputError("is a directory, expected a file", p)
+    p = check_exists(path)
     size = p.stat().st_size
-    if size == 0:
-        raise InputError("file is empty", p)
     if size > MAX_FILE_BYTES:
         raise InputError(f"file is {size / 1e9:.1f} GB, larger than the {MAX_FILE_BYTES / 1e9:.0f} GB limit", p)
     try:

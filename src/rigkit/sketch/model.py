@@ -171,21 +171,12 @@ class Part:
 
 
 def _weights(V, F, C, BE):
-    """Bone heat: the shared implementation when present, else the local one."""
-    from rigkit.sketch.weights import bone_heat, prune
+    """Bone heat (the core's :func:`rigkit.skinning.heat.heat_weights`), tiny weights pruned."""
+    from rigkit.skinning.heat import heat_weights
+    from rigkit.sketch.weights import prune
 
-    try:
-        from rigkit.skinning.heat import heat_weights  # type: ignore
-    except ImportError:
-        heat_weights = None
-    if heat_weights is not None and _USE_SHARED_HEAT:
-        res = heat_weights(Mesh(V, F), Skeleton(C, BE))
-        return prune(np.asarray(res.W))
-    return bone_heat(V, F, C, BE)
-
-
-#: use rigkit.skinning.heat when installed (off: the local solver is faster for sketched parts)
-_USE_SHARED_HEAT = False
+    res = heat_weights(Mesh(V, F, check_degenerate=False), Skeleton(C, BE))
+    return prune(np.asarray(res.W))
 
 
 def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchParams(), source="stroke", timings=None):
@@ -340,28 +331,24 @@ class RiggedModel:
 
     def locate_bone(self, bone: int, source="bone"):
         """(part index, local bone index) of a global bone index."""
-        try:
-            b = int(bone)
-        except (TypeError, ValueError):
-            raise InputError(f"bone must be an integer, got {bone!r}", source) from None
-        off = 0
-        for i, p in enumerate(self.parts):
-            if off <= b < off + p.skeleton.n_bones:
-                return i, b - off
-            off += p.skeleton.n_bones
-        raise InputError(f"bone {bone} does not exist (the model has {off} bones)", source)
+        return self._locate("bone", bone, [p.skeleton.n_bones for p in self.parts], source)
 
     def locate_joint(self, joint: int, source="joint"):
+        """(part index, local joint index) of a global joint index."""
+        return self._locate("joint", joint, [p.skeleton.n_joints for p in self.parts], source)
+
+    @staticmethod
+    def _locate(kind: str, index, sizes: list, source):
         try:
-            j = int(joint)
+            k = int(index)
         except (TypeError, ValueError):
-            raise InputError(f"joint must be an integer, got {joint!r}", source) from None
+            raise InputError(f"{kind} must be an integer, got {index!r}", source) from None
         off = 0
-        for i, p in enumerate(self.parts):
-            if off <= j < off + p.skeleton.n_joints:
-                return i, j - off
-            off += p.skeleton.n_joints
-        raise InputError(f"joint {joint} does not exist (the model has {off} joints)", source)
+        for i, size in enumerate(sizes):
+            if off <= k < off + size:
+                return i, k - off
+            off += size
+        raise InputError(f"{kind} {index} does not exist (the model has {off} {kind}s)", source)
 
     def _part_index(self, part, source):
         try:

@@ -1,11 +1,10 @@
 """Skinning weights for sketched parts: bone heat, and the local updates of cut and merge.
 
-Global weights are bone heat (Baran and Popovic 2007): for every bone ``i``
-solve ``(-L + H M) w_i = H M p_i`` with ``L`` the cotangent Laplacian, ``M``
-the lumped mass, ``H = c / d^2`` (``d`` the distance to the nearest bone) and
-``p_i`` the indicator of vertices whose nearest bone is ``i``. One Cholesky
-factorisation serves all bones. When the shared ``rigkit.skinning.heat``
-module is installed it is used instead (same system).
+Global weights are the core's bone heat (:func:`rigkit.skinning.heat.heat_weights`,
+Baran and Popovic 2007): for every bone ``i`` solve ``(-L + H M) w_i = H M p_i``
+with ``L`` the cotangent Laplacian, ``M`` the lumped mass, ``H = c / d^2``
+(``d`` the distance to the nearest visible bone) and ``p_i`` the indicator of
+vertices whose nearest bone is ``i``.
 
 The local updates solve the same kind of system on a *region* of the mesh
 only, with the weights on the region's border as hard constraints:
@@ -58,33 +57,6 @@ def prune(W, threshold=PRUNE):
     W = np.clip(W, 0.0, None)
     s = W.sum(axis=1, keepdims=True)
     return W / np.where(s > 0, s, 1.0)
-
-
-def bone_heat(V, F, C, BE, c: float = 1.0):
-    """Bone-heat weights (n, b) of the closed mesh ``(V, F)`` for bones ``C[BE]``.
-
-    Parameters
-    ----------
-    V, F : arrays
-        Closed manifold triangle mesh.
-    C, BE : arrays
-        Joint positions and bones.
-    c : float
-        Heat constant (1 as in the paper).
-
-    Returns
-    -------
-    W : (n, b) weights, non-negative, rows summing to one.
-    """
-    D = point_segment_distance(V, C[BE[:, 0]], C[BE[:, 1]])
-    P, dmin = _indicator(D)
-    scale = np.sqrt(np.mean(massmatrix(V, F).diagonal()))  # keeps H well scaled for tiny d
-    H = c / np.maximum(dmin, 1e-3 * scale) ** 2
-    L = cotmatrix(V, F)
-    m = massmatrix(V, F).diagonal()
-    A = (-L + sp.diags(H * m)).tocsc()
-    W = factorize(A, what="bone heat").solve((H * m)[:, None] * P)
-    return prune(np.asarray(W).reshape(len(V), -1))
 
 
 def _region_system(V, F, free):

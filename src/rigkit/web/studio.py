@@ -540,14 +540,14 @@ def studio_model_class():
     class StudioModel(RiggedModel):
         def add_rig(self, mesh, skeleton, W=None) -> int:
             from rigkit.core.rig import check_weights
-            from rigkit.sketch.weights import bone_heat
+            from rigkit.skinning.heat import heat_weights
 
             t = time.perf_counter()
             mesh.require_closed_manifold("imported mesh")
             if skeleton.n_bones == 0:
                 raise InputError("the imported skeleton has no bones", "import")
             if W is None:
-                W = bone_heat(mesh.V, mesh.F, skeleton.C, skeleton.BE)
+                W = heat_weights(mesh, skeleton).W
             W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "import")
             W = np.clip(W, 0.0, None)
             W = W / np.maximum(W.sum(axis=1, keepdims=True), 1e-300)
