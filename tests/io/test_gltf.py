@@ -297,3 +297,76 @@ def test_read_rejects_non_glb_and_truncated(tmp_path):
     lying.write_bytes(data[:8] + struct.pack("<I", len(data) + 100) + data[12:])
     with pytest.raises(InputError, match="truncated"):
         read_glb(lying)
+
+
+# ------------------------------------------------------------------- bone tails
+def _strip_tails(src, dst, replace=None):
+    """A copy of a GLB without the ``extras.tail`` of its nodes (as another tool would write it), or with them replaced."""
+    data = src.read_bytes()
+    jlen = struct.unpack_from("<I", data, 12)[0]
+    doc = json.loads(data[20 : 20 + jlen])
+    for node in doc["nodes"]:
+        if replace is None:
+            node.pop("extras", None)
+        elif "extras" in node:
+            node["extras"]["tail"] = replace
+    js = json.dumps(doc).encode()
+    js += b" " * (-len(js) % 4)
+    rest = data[20 + jlen :]
+    dst.write_bytes(b"glTF" + struct.pack("<II", 2, 20 + len(js) + len(rest)) + struct.pack("<I", len(js)) + b"JSON" + js + rest)
+
+
+def test_bone_tails_round_trip_exactly(tmp_path, gltf_validate):
+    """Every bone's end joint, leaves and cycle bones included, comes back from the file."""
+    mesh = _tube()
+    # a branching tree with leaves in several directions, a cycle, and a second tree
+    C = np.array([[0.2, 0, 0], [1.0, 0, 0], [1.8, 0.2, 0.1], [1.6, -0.3, 0.05], [2.6, 0.25, 0.0],
+                  [1.4, 0.1, -0.2], [2.9, 0, 0], [3.0, 0.1, 0.1]])
+    BE = np.array([[0, 1], [1, 2], [1, 3], [2, 4], [3, 5], [5, 1], [6, 7]])
+    skel = Skeleton(C, BE, names=[f"b{i}" for i in range(len(BE))])
+    W = np.random.default_rng(2).random((mesh.n_vertices, len(BE)))
+    out = tmp_path / "tails.glb"
+    write_glb(out, mesh, skeleton=skel, W=W)
+    _assert_clean(gltf_validate(out))
+    g = read_glb(out)
+    tree = skel.tree
+    assert not g.bone_tails_estimated.any()
+    np.testing.assert_allclose(g.bone_heads, C[tree.BE[:, 0]], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(g.bone_tails, C[tree.BE[:, 1]], rtol=0, atol=1e-15)
+    # trimesh's scene graph agrees on where the stored tail lies: head + local tail (identity rotations)
+    doc_nodes = {n["name"]: n for n in json.loads(out.read_bytes()[20 : 20 + struct.unpack_from("<I", out.read_bytes(), 12)[0]])["nodes"]}
+    scene = trimesh.load(out, process=False)
+    for name, tail in zip(skel.names, C[tree.BE[:, 1]]):
+        world, _ = scene.graph.get(name)
+        np.testing.assert_allclose(world[:3, :3] @ doc_nodes[name]["extras"]["tail"] + world[:3, 3], tail, atol=1e-12)
+
+
+def test_bone_tails_without_extras_fall_back(tmp_path, arm):
+    """A file without stored tails: inner bones end at their child, leaf tips are estimated inside the mesh."""
+    from rigkit.core.operators import winding_number
+
+    mesh, skel, W = arm
+    out = tmp_path / "arm.glb"
+    write_glb(out, mesh, skeleton=skel, W=W)
+    other = tmp_path / "other.glb"
+    _strip_tails(out, other)
+    g = read_glb(other)
+    tree = skel.tree
+    leaf = ~np.isin(np.arange(skel.n_bones), tree.P)
+    np.testing.assert_array_equal(g.bone_tails_estimated, leaf)
+    np.testing.assert_allclose(g.bone_tails[~leaf], skel.C[tree.BE[~leaf, 1]], atol=1e-12)
+    assert (np.asarray(winding_number(mesh.V, mesh.F, g.bone_tails[leaf])) > 0.5).all()
+    assert (np.linalg.norm(g.bone_tails[leaf] - g.bone_heads[leaf], axis=1) > 0).all()
+    # malformed stored tails are ignored, not trusted: the same fallback
+    for bad in (["x", 0, 0], [1.0, 2.0], {"x": 1}):
+        _strip_tails(out, other, replace=bad)
+        g2 = read_glb(other)
+        np.testing.assert_array_equal(g2.bone_tails_estimated, leaf)
+        np.testing.assert_array_equal(g2.bone_tails, g.bone_tails)
+
+
+def test_mesh_without_skin_has_no_tails(tmp_path):
+    out = tmp_path / "plain.glb"
+    write_glb(out, _tube())
+    g = read_glb(out)
+    assert g.bone_tails.shape == (0, 3) and g.bone_tails_estimated.shape == (0,)

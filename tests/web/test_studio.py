@@ -70,7 +70,7 @@ def test_state_encodes_the_model():
 
 
 def test_glb_skeleton_round_trip(tmp_path):
-    """A GLB written by the library gives back the same bones (leaf tips estimated) and weights."""
+    """Without stored tails (another tool's file): the same bones, leaf tips estimated inside the mesh."""
     from rigkit.io.gltf import read_glb
 
     st = Studio()
@@ -122,3 +122,70 @@ def test_import_obj_tgf_then_save_and_load():
     assert back["mesh"]["position"] == st.state()["mesh"]["position"]
     assert np.allclose(other.model.W, m.W, atol=1e-5)
     assert np.allclose(other.model.current_pose(), m.current_pose())
+
+
+def _branching_model():
+    st = Studio()
+    t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    r = 1 + 0.45 * np.cos(3 * t)
+    st.apply({"op": "add_part", "stroke": np.c_[400 + 170 * r * np.cos(t), 300 + 170 * r * np.sin(t)].tolist()})
+    st.apply({"op": "split_bone", "bone": 0})
+    return st
+
+
+def test_glb_import_recovers_the_skeleton_exactly(tmp_path):
+    """A GLB written by the library comes back with every joint, leaf tips included, as an editable part."""
+    from rigkit.io.gltf import read_glb
+
+    st = _branching_model()
+    m = st.model
+    data = m.to_glb()
+    p = tmp_path / "m.glb"
+    p.write_bytes(data)
+    g = read_glb(p)
+    assert not g.bone_tails_estimated.any()
+    from rigkit.core.mesh import Mesh
+
+    sk = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb", g.W, g.bone_tails)
+    ref = m.skeleton
+    tree = ref.tree
+    assert sk.n_joints == ref.n_joints and sk.n_bones == ref.n_bones
+    np.testing.assert_allclose(sk.C[sk.BE], ref.C[tree.BE], rtol=0, atol=1e-14)
+    # through the studio: the imported model is one part with the same bones, editable and saved
+    other = Studio()
+    out = other.import_glb(data)
+    assert out["mesh"]["closed"] and len(other.model.parts) == 1
+    q = other.model.parts[0]
+    np.testing.assert_allclose(q.skeleton.C[q.skeleton.tree.BE], ref.C[tree.BE], rtol=0, atol=1e-14)
+    np.testing.assert_allclose(q.mesh.V, m.mesh.V, atol=1e-6)
+    assert [o["op"] for o in other.model.operations] == ["import_rig"]
+    other.apply({"op": "cut", "stroke": [[400, 0], [400, 600]]})
+    assert len(other.model.parts) == 2
+    again = Studio()
+    again.load_session(other.session_json())
+    assert again.state()["mesh"]["position"] == other.state()["mesh"]["position"]
+
+
+def test_glb_import_of_a_two_part_model_gives_two_parts():
+    """A model exported with several parts (a skeleton forest) is imported as one part per tree."""
+    st = Studio()
+    t = np.linspace(0, 2 * np.pi, 120, endpoint=False)
+    st.apply({"op": "add_part", "stroke": np.c_[250 + 120 * np.cos(t), 300 + 50 * np.sin(t)].tolist()})
+    st.apply({"op": "add_part", "stroke": np.c_[600 + 40 * np.cos(t), 300 + 120 * np.sin(t)].tolist()})
+    m = st.model
+    other = Studio()
+    other.import_glb(m.to_glb())
+    assert len(other.model.parts) == 2
+    for a, b in zip(m.parts, other.model.parts):
+        assert a.mesh.n_vertices == b.mesh.n_vertices and a.skeleton.n_bones == b.skeleton.n_bones
+        np.testing.assert_allclose(a.mesh.V, b.mesh.V, atol=1e-6)
+        np.testing.assert_allclose(a.W, b.W, atol=1e-6)  # 4 influences: exact for few bones
+
+
+def test_no_studio_specific_model():
+    """The studio drives the library's own RiggedModel (imports are library operations)."""
+    import rigkit.web.studio as studio
+    from rigkit.sketch.model import RiggedModel
+
+    assert type(Studio().model) is RiggedModel
+    assert not hasattr(studio, "studio_model_class")

@@ -117,13 +117,20 @@ class EdgeTopology:
 
 
 def corner_angles(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Interior angle (m, 3) at each corner of each triangle."""
+    """Interior angle (m, 3) at each corner of each triangle.
+
+    ``atan2(|a x b|, a . b)``; ``|a x b|`` is twice the face area at every
+    corner, so one cross product serves all three corners.
+    """
+    V = np.asarray(V, dtype=np.float64)
+    P = [V[F[:, k]] for k in range(3)]
+    E = [P[(k + 2) % 3] - P[(k + 1) % 3] for k in range(3)]  # E[k]: the edge opposite corner k
+    c = E[1][:, [1, 2, 0]] * E[2][:, [2, 0, 1]] - E[1][:, [2, 0, 1]] * E[2][:, [1, 2, 0]]
+    twice_area = np.sqrt(np.einsum("ij,ij->i", c, c))
     A = np.empty(F.shape, dtype=np.float64)
     for k in range(3):
-        p = V[F[:, k]]
-        a = V[F[:, (k + 1) % 3]] - p
-        b = V[F[:, (k + 2) % 3]] - p
-        A[:, k] = np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
+        # corner k: a = P[k+1] - P[k] = E[k+2], b = P[k+2] - P[k] = -E[k+1]
+        A[:, k] = np.arctan2(twice_area, -np.einsum("ij,ij->i", E[(k + 2) % 3], E[(k + 1) % 3]))
     return A
 
 
@@ -142,36 +149,48 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     ------
     InputError
         Non-manifold edges or inconsistent orientation.
+
+    Notes
+    -----
+    One sort of the ``3 m`` half-edges by their undirected key
+    ``min(a, b) n + max(a, b)`` groups every edge's half-edges next to each
+    other: a group of one is a boundary edge, of two an interior edge (whose
+    half-edges must point opposite ways), of more a non-manifold edge.
+    Interior edges are listed in the order of their ``a < b`` half-edge
+    (face by face).
     """
     F = mesh.F
     n, m = mesh.n_vertices, mesh.n_faces
     a = F.reshape(-1)  # half-edge k of face f starts at F[f, k]
     b = F[:, [1, 2, 0]].reshape(-1)
-    face = np.repeat(np.arange(m), 3)
-    key = a * n + b
+    h = a.size
+    lo = np.minimum(a, b)
+    key = lo * n + (a + b - lo)
     order = np.argsort(key, kind="stable")
     sk = key[order]
-    dup = np.flatnonzero(sk[1:] == sk[:-1])
-    if len(dup):
-        # a directed half-edge used twice: either an edge with > 2 faces or flipped faces
-        ea, eb = divmod(int(sk[dup[0]]), n)
-        und = np.sort(np.stack([a, b], 1), axis=1)
-        ukey = und[:, 0] * n + und[:, 1]
-        _, cnt = np.unique(ukey, return_counts=True)
-        if (cnt > 2).any():
-            raise InputError(
-                f"{what} needs an edge-manifold mesh; {int((cnt > 2).sum())} edges have more than two faces",
-                mesh.source,
-            )
+    same = sk[1:] == sk[:-1]  # half-edges order[i], order[i+1] share an edge
+    if h > 2 and (same[1:] & same[:-1]).any():
+        cnt = np.diff(np.flatnonzero(np.concatenate([[True], ~same, [True]])))
         raise InputError(
-            f"{what} needs consistently oriented faces; edge {ea}-{eb} is used twice in the same direction",
+            f"{what} needs an edge-manifold mesh; {int((cnt > 2).sum())} edges have more than two faces",
             mesh.source,
         )
-    twin_key = b * n + a
-    pos = np.minimum(np.searchsorted(sk, twin_key), len(key) - 1)
-    twin = order[pos]
-    has_twin = key[twin] == twin_key
-    sel = has_twin & (a < b)
+    i = np.flatnonzero(same)
+    h1, h2 = order[i], order[i + 1]
+    flipped = a[h1] == a[h2]
+    if flipped.any():
+        j = int(np.flatnonzero(flipped)[0])
+        raise InputError(
+            f"{what} needs consistently oriented faces; edge {int(a[h1[j]])}-{int(b[h1[j]])} is used twice "
+            "in the same direction",
+            mesh.source,
+        )
+    twin = np.full(h, -1, np.int64)
+    twin[h1] = h2
+    twin[h2] = h1
+    has_twin = twin >= 0
+    sel = np.flatnonzero(has_twin & (a < b))
+    face = np.arange(h) // 3
     EV = np.stack([a[sel], b[sel]], axis=1)
     EF = np.stack([face[sel], face[twin[sel]]], axis=1)
     bnd = ~has_twin
@@ -179,13 +198,14 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     boundary_vertex[a[bnd]] = True
     boundary_vertex[b[bnd]] = True
     used = np.zeros(n, bool)
-    used[F.ravel()] = True
-    angsum = np.bincount(F.ravel(), weights=corner_angles(mesh.V, F).ravel(), minlength=n)
+    used[a] = True
+    angsum = np.bincount(a, weights=corner_angles(mesh.V, F).ravel(), minlength=n)
     defect = np.where(boundary_vertex, np.pi, 2.0 * np.pi) - angsum
     defect[~used] = 0.0
-    n_edges = len(EV) + int(bnd.sum())
+    n_boundary = int(bnd.sum())
+    n_edges = len(EV) + n_boundary
     euler = int(used.sum()) - n_edges + m
-    return EdgeTopology(EV=EV, EF=EF, boundary_vertex=boundary_vertex, n_boundary_edges=int(bnd.sum()),
+    return EdgeTopology(EV=EV, EF=EF, boundary_vertex=boundary_vertex, n_boundary_edges=n_boundary,
                         angle_defect=defect, used_vertex=used, euler_characteristic=euler)
 
 

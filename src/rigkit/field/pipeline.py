@@ -132,30 +132,78 @@ class FieldResult:
         }
 
 
-def winding_numbers(V: np.ndarray, F: np.ndarray, Q: np.ndarray) -> np.ndarray:
-    """Generalised winding number of a few points ``Q`` (k, 3), vectorised over faces.
+def winding_numbers(V: np.ndarray, F: np.ndarray, Q: np.ndarray, closed: bool = False) -> np.ndarray:
+    """Winding number of a few points ``Q`` (k, 3) with respect to the triangle mesh ``(V, F)``.
 
-    libigl's fast winding number (Barill et al. 2018) where available, else exact
-    Van Oosterom-Strackee solid angles summed over all faces.
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    Q : (k, 3) float array
+    closed : bool
+        ``True`` promises a closed, consistently oriented mesh: the winding
+        number is then an integer off the surface and is counted exactly along
+        a ray (below). ``False``: the generalised winding number, exact
+        Van Oosterom-Strackee solid angles summed over all faces.
+
+    Returns
+    -------
+    (k,) float array
+
+    Notes
+    -----
+    Ray count: the ray ``q + t (1, 0, 0)``, ``t > 0``, crosses the faces whose
+    projection onto the ``yz`` plane contains ``(q_y, q_z)`` (a bounding-box
+    filter, then the three 2D edge functions) at an ``x`` beyond ``q_x``; each
+    crossing counts ``sign(n_x)``, the side the face's normal faces. For a
+    closed oriented surface this sum equals the solid-angle winding number.
+    A point whose ray grazes an edge or vertex (an edge function within
+    rounding of zero) or that lies on the surface is evaluated with the exact
+    solid angles instead, so the result never depends on a tie.
     """
-    try:
-        import igl
-
-        return np.asarray(igl.fast_winding_number(np.ascontiguousarray(V), np.ascontiguousarray(F, dtype=np.int64),
-                                                  np.ascontiguousarray(Q, dtype=np.float64))).ravel()
-    except (ImportError, AttributeError, TypeError):  # pragma: no cover - libigl is a dependency
-        pass
+    V = np.asarray(V, dtype=np.float64)
+    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 3)
+    F = np.asarray(F)
     out = np.empty(len(Q))
-    for k, q in enumerate(np.asarray(Q, dtype=np.float64)):
-        A = V[F[:, 0]] - q
-        B = V[F[:, 1]] - q
-        C = V[F[:, 2]] - q
-        la, lb, lc = (np.sqrt(np.einsum("ij,ij->i", X, X)) for X in (A, B, C))
-        det = np.einsum("ij,ij->i", A, np.cross(B, C))
-        den = (la * lb * lc + np.einsum("ij,ij->i", A, B) * lc + np.einsum("ij,ij->i", B, C) * la
-               + np.einsum("ij,ij->i", C, A) * lb)
-        out[k] = np.sum(np.arctan2(det, den)) / (2.0 * np.pi)
+    if not closed:
+        for k, q in enumerate(Q):
+            out[k] = _solid_angle_winding(V, F, q)
+        return out
+    X, Y, Z = (np.ascontiguousarray(V[:, j])[F] for j in range(3))  # (m, 3) coordinates of the corners
+    ylo, yhi, zlo, zhi = Y.min(1), Y.max(1), Z.min(1), Z.max(1)
+    ext = float(np.max(V.max(axis=0) - V.min(axis=0))) if len(V) else 1.0
+    tol = 1e-10 * ext * ext
+    for k, q in enumerate(Q):
+        c = np.flatnonzero((ylo <= q[1]) & (yhi >= q[1]) & (zlo <= q[2]) & (zhi >= q[2]))
+        y = Y[c] - q[1]
+        z = Z[c] - q[2]
+        # e_i: twice the signed area of (corner i+1, corner i+2, q) in the yz plane
+        e = np.stack([y[:, (i + 1) % 3] * z[:, (i + 2) % 3] - z[:, (i + 1) % 3] * y[:, (i + 2) % 3]
+                      for i in range(3)], axis=1)
+        det = e.sum(axis=1)  # twice the signed projected area = n_x of the face (up to a factor)
+        if (np.abs(e) <= tol).any():
+            out[k] = _solid_angle_winding(V, F, q)
+            continue
+        hit = ((e > 0).all(axis=1) | (e < 0).all(axis=1))
+        xs = np.einsum("ij,ij->i", e[hit], X[c[hit]]) / det[hit]
+        dx = xs - q[0]
+        if (np.abs(dx) <= 1e-10 * ext).any():  # on the surface
+            out[k] = _solid_angle_winding(V, F, q)
+            continue
+        out[k] = float(np.sum(np.sign(det[hit])[dx > 0]))
     return out
+
+
+def _solid_angle_winding(V: np.ndarray, F: np.ndarray, q: np.ndarray) -> float:
+    """Generalised winding number of one point: signed solid angles of all faces over 4 pi."""
+    A = V[F[:, 0]] - q
+    B = V[F[:, 1]] - q
+    C = V[F[:, 2]] - q
+    la, lb, lc = (np.sqrt(np.einsum("ij,ij->i", X, X)) for X in (A, B, C))
+    det = np.einsum("ij,ij->i", A, np.cross(B, C))
+    den = (la * lb * lc + np.einsum("ij,ij->i", A, B) * lc + np.einsum("ij,ij->i", B, C) * la
+           + np.einsum("ij,ij->i", C, A) * lb)
+    return float(np.sum(np.arctan2(det, den)) / (2.0 * np.pi))
 
 
 def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
@@ -206,7 +254,7 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     t = time.perf_counter()
     if topo.is_closed:
         mid = 0.5 * (Cs[skeleton.BE[:, 0]] + Cs[skeleton.BE[:, 1]])
-        inside = winding_numbers(Vs, mesh.F, mid) > INSIDE_WINDING
+        inside = winding_numbers(Vs, mesh.F, mid, closed=True) > INSIDE_WINDING
         if not inside.any():
             raise InputError(
                 f"no bone of the rig lies inside the mesh (winding number at every bone midpoint <= {INSIDE_WINDING}); "

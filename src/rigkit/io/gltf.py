@@ -6,7 +6,9 @@ optionally
 * a **skin**: one glTF node per *bone* of the skeleton, placed at the bone's
   start joint (``skeleton.tree.BE[:, 0]``, bones oriented away from the root),
   nested by the spanning tree's parent bones ``skeleton.tree.P``, with identity
-  rest rotations; inverse bind matrices (pure translations by ``-head``);
+  rest rotations; the bone's end joint (its *tail*) in the node's
+  ``extras.tail`` (``[x, y, z]`` in the node's local frame, so leaf bones keep
+  their tips); inverse bind matrices (pure translations by ``-head``);
   ``JOINTS_0`` / ``WEIGHTS_0`` with the 4 strongest influences per vertex
   renormalised to sum 1;
 * **morph targets**: ``POSITION`` deltas per target, names in
@@ -235,6 +237,10 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
     requires for skinned meshes). Node translations are relative to the
     parent bone's head, so a node's world position is its bone's head, and
     the inverse bind matrix of bone ``i`` is the translation by ``-head_i``.
+    Each bone node's ``extras`` holds ``{"tail": [x, y, z]}``, the bone's end
+    joint in the node's local frame (``tail - head``): glTF has no bone
+    lengths, and without it a leaf bone's tip would be lost. Importers that
+    do not know the key ignore it (``extras`` is application data).
     Cycle bones of the skeleton (``skeleton.tree.cycle_bones``) become nodes
     too, children of the tree bone reaching their start joint.
     """
@@ -279,9 +285,10 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
         root = g.Node(name=name, children=[first + e for e in np.flatnonzero(P < 0).tolist()])
         nodes.append(root)
         scene_nodes.append(first - 1)
+        tails = skeleton.C[tree.BE[:, 1]] - heads  # in the bone's local frame (identity rest rotations)
         for e in range(nb):
             nodes.append(g.Node(name=skeleton.names[e], translation=[float(x) for x in rel[e]],
-                                children=children[e] or []))
+                                children=children[e] or [], extras={"tail": [float(x) for x in tails[e]]}))
         ibm = np.tile(np.eye(4, dtype=np.float64), (nb, 1, 1))
         ibm[:, 3, :3] = -heads  # column-major storage: the translation is the 4th column
         ibm_acc = b.add(ibm.astype(np.float32).reshape(nb, 16), "MAT4")
@@ -351,6 +358,13 @@ class GlbData:
         World rest positions of the joint nodes.
     bone_parents : (b,) int64
         Parent bone (index into the skin's joints) of each bone, -1 for roots.
+    bone_tails : (b, 3) float64
+        World rest positions of the bones' end joints: from the node's
+        ``extras.tail`` (written by :func:`write_glb`) where present, else
+        the head of the bone's first child joint, else an estimate
+        (:func:`estimate_bone_tails`).
+    bone_tails_estimated : (b,) bool
+        Bones whose tail is the estimate (neither stored nor a child's head).
     W : (n, b) float64 or None
         Dense weights rebuilt from ``JOINTS_0/WEIGHTS_0`` (and ``_1``...).
     morph_deltas : (k, n, 3) float64 or None
@@ -367,6 +381,14 @@ class GlbData:
     W: np.ndarray | None
     morph_deltas: np.ndarray | None
     morph_names: tuple
+    bone_tails: np.ndarray = None
+    bone_tails_estimated: np.ndarray = None
+
+    def __post_init__(self):
+        if self.bone_tails is None:
+            object.__setattr__(self, "bone_tails", np.zeros((len(self.bone_heads), 3)))
+        if self.bone_tails_estimated is None:
+            object.__setattr__(self, "bone_tails_estimated", np.zeros(len(self.bone_heads), bool))
 
 
 def _parse_container(data: bytes, p) -> tuple[dict, bytes]:
@@ -607,6 +629,20 @@ def _read_doc(doc: dict, blob: bytes, p) -> GlbData:
                 a = int(parent_node[a])
             parents[i] = slot.get(a, -1)
         nb = len(joints)
+        tails = np.zeros((nb, 3))
+        known = np.zeros(nb, bool)
+        for i, j in enumerate(joints):
+            t = _stored_tail(nodes[j])
+            if t is not None:
+                tails[i] = (world_of(j) @ np.append(t, 1.0))[:3]
+                known[i] = True
+        first_child = np.full(nb, -1)
+        for i in range(nb):
+            if parents[i] >= 0 and first_child[parents[i]] < 0:
+                first_child[parents[i]] = i
+        use_child = ~known & (first_child >= 0)
+        tails[use_child] = heads[first_child[use_child]]
+        known |= use_child
         W = np.zeros((len(V), nb))
         start = 0
         for prim_sets, Vp in zip(Ws, Vs):
@@ -618,5 +654,77 @@ def _read_doc(doc: dict, blob: bytes, p) -> GlbData:
                     raise InputError(f"JOINTS index out of range of the skin's {nb} joints", p)
                 np.add.at(W, (np.repeat(rows, J.shape[1]), J.ravel()), Wt.ravel())
             start += len(Vp)
+    if skin is not None:
+        estimated = ~known
+        if estimated.any():
+            tails[estimated] = estimate_bone_tails(heads, parents, V, W)[estimated]
+    else:
+        tails, estimated = np.zeros((0, 3)), np.zeros(0, bool)
     return GlbData(V=V, F=F, bone_names=bone_names, bone_heads=heads, bone_parents=parents, W=W,
-                   morph_deltas=deltas, morph_names=morph_names)
+                   morph_deltas=deltas, morph_names=morph_names, bone_tails=tails, bone_tails_estimated=estimated)
+
+
+def _stored_tail(node: dict):
+    """A node's ``extras.tail`` as a (3,) array, or None when absent or not three finite numbers."""
+    extras = node.get("extras")
+    t = extras.get("tail") if isinstance(extras, dict) else None
+    if not isinstance(t, list) or len(t) != 3 or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in t):
+        return None
+    t = np.asarray(t, dtype=np.float64)
+    return t if np.isfinite(t).all() else None
+
+
+def estimate_bone_tails(heads, parents, V, W=None) -> np.ndarray:
+    """Guess where bones end when a file does not say (glTF stores joint positions only).
+
+    Parameters
+    ----------
+    heads : (b, 3) array
+        Bone start positions.
+    parents : (b,) int array
+        Parent bone, -1 for roots.
+    V : (n, 3) array
+        Mesh vertices.
+    W : (n, b) array, optional
+        Skinning weights.
+
+    Returns
+    -------
+    tails : (b, 3) float64
+        A bone with children ends at its first child's head. A leaf bone ends
+        at 90 % of the extent, from its head towards their centroid, of the
+        vertices it dominates in ``W`` (at least 3 of them); otherwise along
+        its parent's direction (towards the mesh centre for a lone root), at
+        80 % of the mesh's reach in that direction.
+    """
+    heads = np.asarray(heads, dtype=np.float64).reshape(-1, 3)
+    parents = np.asarray(parents, dtype=np.int64).reshape(-1)
+    V = np.asarray(V, dtype=np.float64)
+    b = len(heads)
+    diag = float(np.linalg.norm(V.max(0) - V.min(0))) if len(V) else 1.0
+    dominant = None if W is None or b == 0 else np.argmax(np.asarray(W), axis=1)
+    first_child = np.full(b, -1)
+    for i in range(b):
+        if parents[i] >= 0 and first_child[parents[i]] < 0:
+            first_child[parents[i]] = i
+    tails = np.empty((b, 3))
+    for i in range(b):
+        h = heads[i]
+        if first_child[i] >= 0:
+            tails[i] = heads[first_child[i]]
+            continue
+        if dominant is not None and (dominant == i).sum() >= 3:
+            X = V[dominant == i] - h
+            d = X.mean(axis=0)
+            n = float(np.linalg.norm(d))
+            if n > 1e-9 * diag:
+                d = d / n
+                tails[i] = h + 0.9 * max(float((X @ d).max()), n) * d
+                continue
+        p = parents[i]
+        d = h - heads[p] if p >= 0 else V.mean(axis=0) - h
+        n = float(np.linalg.norm(d))
+        d = d / n if n > 0 else np.array([0.0, 1.0, 0.0])
+        reach = float(((V - h) @ d).max()) if len(V) else 0.0
+        tails[i] = h + 0.8 * max(reach, 1e-3 * diag) * d
+    return tails

@@ -22,7 +22,6 @@ diagonal.
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field, replace
 
@@ -399,6 +398,47 @@ class RiggedModel:
         self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
         return len(self.parts) - 1
 
+    def add_rig(self, mesh, skeleton, W=None) -> int:
+        """Import an existing rigged mesh as one more part; returns its part index.
+
+        Parameters
+        ----------
+        mesh : Mesh
+            A closed, edge-manifold triangle mesh in world coordinates (the
+            model's world: the canvas spans ``[-1, 1]`` along its longer side).
+            Only its vertices and triangles are kept.
+        skeleton : Skeleton
+            A tree: at least one bone, connected, no cycles, no point handles.
+        W : (n, b) array, optional
+            Skinning weights, one column per bone of ``skeleton``. Negative
+            entries are set to 0 and rows renormalised to sum 1; a row with no
+            positive weight is an error. Without ``W``, bone heat weights
+            (:func:`rigkit.skinning.heat.heat_weights`) are computed.
+
+        Returns
+        -------
+        int
+            The new part's index.
+
+        Raises
+        ------
+        InputError
+            Open or non-manifold mesh, a skeleton that is not a tree, weights of
+            the wrong shape, non-finite or with an all-zero row. The model is
+            unchanged.
+
+        Notes
+        -----
+        Recorded as the session operation ``{"op": "import_rig", "V", "F",
+        "C", "BE", "W"}`` (full-precision numbers; ``W`` is the weights as
+        given or as computed, before normalisation), so replaying a saved
+        session rebuilds the part bit for bit without recomputing weights.
+        """
+        t = time.perf_counter()
+        part, op = import_rig_part(mesh, skeleton, W)
+        self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
+        return len(self.parts) - 1
+
     def cut(self, stroke, view=None, keep: str = "both") -> list[int]:
         """Cut parts with the plane through a stroke line, extruded along the view direction.
 
@@ -646,8 +686,9 @@ class RiggedModel:
     def save(self, path) -> None:
         """Write the session (canvas and operation log) as JSON, atomically."""
         from rigkit.io.atomic import write_text_atomic
+        from rigkit.sketch.session import dumps_session
 
-        write_text_atomic(path, json.dumps(self.to_session(), indent=1) + "\n")
+        write_text_atomic(path, dumps_session(self.to_session()))
 
     @classmethod
     def load(cls, path, params: SketchParams = SketchParams()) -> "RiggedModel":
@@ -709,6 +750,45 @@ class RiggedModel:
             "laplacian": float(np.mean([mean_laplacian(p.mesh.V, p.mesh.F) for p in parts])),
             "operations": [dict(t) for t in self.timings],
         }
+
+
+def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
+    """Validate an imported rig; returns ``(Part, operation)`` (see :meth:`RiggedModel.add_rig`)."""
+    from rigkit.core.rig import check_weights
+
+    if not isinstance(mesh, Mesh):
+        raise InputError(f"add_rig needs a rigkit Mesh, got {type(mesh).__name__}", source)
+    if not isinstance(skeleton, Skeleton):
+        raise InputError(f"add_rig needs a rigkit Skeleton, got {type(skeleton).__name__}", source)
+    mesh.require_closed_manifold(f"{source} mesh")
+    mesh = Mesh(mesh.V, mesh.F, source=mesh.source or source)  # triangles only, as replay rebuilds it
+    if skeleton.n_bones == 0:
+        raise InputError("the imported skeleton has no bones", source)
+    tree = skeleton.tree
+    if len(tree.cycle_bones):
+        raise InputError(f"the imported skeleton has a cycle (bone {int(tree.cycle_bones[0])}); a part's skeleton must be a tree",
+                         source)
+    if len(tree.root_joints) != 1:
+        raise InputError(f"the imported skeleton has {len(tree.root_joints)} separate pieces; a part's skeleton must be one tree",
+                         source)
+    if len(skeleton.point_handles):
+        raise InputError(f"the imported skeleton has point handles (joints {skeleton.point_handles.tolist()[:5]} are on no bone)",
+                         source)
+    skeleton = Skeleton(skeleton.C, skeleton.BE, skeleton.names, source=skeleton.source)
+    if W is None:
+        from rigkit.skinning.heat import heat_weights
+
+        W = heat_weights(mesh, skeleton).W
+    Wraw = check_weights(W, mesh.n_vertices, skeleton.n_bones, f"{source} weights").copy()
+    Wn = np.clip(Wraw, 0.0, None)
+    s = Wn.sum(axis=1, keepdims=True)
+    if (s <= 0).any():
+        k = int(np.argmax(s[:, 0] <= 0))
+        raise InputError(f"vertex {k} has no positive weight (rows must have a positive sum)", f"{source} weights")
+    part = Part(mesh=mesh, skeleton=skeleton, W=Wn / s)
+    op = {"op": "import_rig", "V": mesh.V.tolist(), "F": mesh.F.tolist(), "C": skeleton.C.tolist(),
+          "BE": skeleton.BE.tolist(), "W": Wraw.tolist()}
+    return part, op
 
 
 def _stroke_list(stroke, source):

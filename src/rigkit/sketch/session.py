@@ -9,7 +9,9 @@ Format (version 1)::
         {"op": "collapse_bone", "bone": b},
         {"op": "split_bone", "bone": b, "t": 0.5?},
         {"op": "move_joint", "joint": j, "position": [x, y] | [x, y, z], "view": {...}?},
-        {"op": "pose", "rotations": [[bone, [qx, qy, qz, qw]], ...], "method": "lbs"|"dqs"?}
+        {"op": "pose", "rotations": [[bone, [qx, qy, qz, qw]], ...], "method": "lbs"|"dqs"?},
+        {"op": "import_rig", "V": [[x, y, z], ...], "F": [[i, j, k], ...], "C": [[x, y, z], ...],
+         "BE": [[a, b], ...], "W": [[w, ...], ...]?}
     ]}
 
 See docs/sketch.md for the meaning of every field.
@@ -19,6 +21,8 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+
+import numpy as np
 
 from rigkit.core.errors import InputError
 
@@ -30,6 +34,7 @@ OPS = {
     "split_bone": ({"bone"}, {"t"}),
     "move_joint": ({"joint", "position"}, {"view"}),
     "pose": ({"rotations"}, {"method"}),
+    "import_rig": ({"V", "F", "C", "BE"}, {"W"}),
 }
 
 
@@ -62,8 +67,55 @@ def apply_operation(model, op, source="operation"):
             return model.move_joint(op["joint"], op["position"], view=op.get("view"))
         if name == "pose":
             return model.pose(op["rotations"], method=op.get("method", "lbs"))
+        if name == "import_rig":
+            mesh, skel, W = _import_rig_arrays(op)
+            return model.add_rig(mesh, skel, W)
     except InputError as err:
         raise InputError(err.reason if err.source is None else str(err), source) from None
+
+
+def _array(x, name, dtype, width=None):
+    """A JSON list of number rows as a 2D array, or :class:`InputError`."""
+    if not isinstance(x, list) or not x:
+        raise InputError(f"import_rig {name} must be a non-empty list of rows")
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"import_rig {name} must be a list of equal-length rows of numbers") from None
+    if a.ndim != 2 or (width is not None and a.shape[1] != width):
+        want = f"(k, {width})" if width is not None else "(k, m)"
+        raise InputError(f"import_rig {name} must have shape {want}, got {a.shape}")
+    if not np.isfinite(a).all():
+        raise InputError(f"import_rig {name} has non-finite numbers")
+    if dtype is np.int64:
+        if (a != np.round(a)).any():
+            raise InputError(f"import_rig {name} must hold integers")
+        a = a.astype(np.int64)
+    return a
+
+
+def _import_rig_arrays(op):
+    """``(Mesh, Skeleton, W or None)`` from an ``import_rig`` operation object."""
+    from rigkit.core.mesh import Mesh
+    from rigkit.core.skeleton import Skeleton
+
+    V = _array(op["V"], "V", np.float64, 3)
+    F = _array(op["F"], "F", np.int64, 3)
+    C = _array(op["C"], "C", np.float64, 3)
+    BE = _array(op["BE"], "BE", np.int64, 2)
+    W = None if op.get("W") is None else _array(op["W"], "W", np.float64)
+    return Mesh(V, F, source="import_rig"), Skeleton(C, BE, source="import_rig"), W
+
+
+def dumps_session(data: dict) -> str:
+    """Session JSON text: one line per operation (large ``import_rig`` arrays stay compact)."""
+    head = {k: v for k, v in data.items() if k != "operations"}
+    lines = ["{" + ", ".join(f"{json.dumps(k)}: {json.dumps(v)}" for k, v in head.items()) + ', "operations": [']
+    ops = data.get("operations", [])
+    lines += [" " + json.dumps(op, separators=(", ", ": "), allow_nan=False) + ("," if i + 1 < len(ops) else "")
+              for i, op in enumerate(ops)]
+    lines.append("]}")
+    return "\n".join(lines) + "\n"
 
 
 def parse_session(data, source="session"):

@@ -310,16 +310,22 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400):
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, loose=None):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
     box are fixed at the violated bound; each step solves the free block
     exactly, then frees fixed variables whose multiplier has the wrong sign
-    and fixes free variables outside the box, all at once. A first phase
-    uses a loose tolerance (1e-4), which settles the bulk of the active set
-    in fewer, cheaper steps; the second phase runs to ``tol`` (bound
-    violations, and multipliers scaled by the diagonal of ``Q``).
+    and fixes free variables outside the box, all at once, until no bound
+    is violated by more than ``tol`` and no multiplier (scaled by the
+    diagonal of ``Q``) has the wrong sign by more than ``tol``.
+
+    ``loose`` optionally runs a first phase at that looser tolerance. It
+    was the default once; measured on the hand (20 bones) it costs steps
+    instead of saving them (217 vs 149 steps on five bones, same result to
+    3e-6): the loose phase leaves a too-large contact set, which the tight
+    phase can only shrink by the two-ring band where multipliers are
+    non-zero per step, whereas bound violations are fixed globally.
 
     Returns
     -------
@@ -333,7 +339,8 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     x = x0
     total = 0
     converged = False
-    for phase_tol in (max(tol, 1e-4), tol):
+    phases = (tol,) if loose is None or loose <= tol else (loose, tol)
+    for phase_tol in phases:
         converged = False
         seen: set = set()
         while total < max_iter:

@@ -194,7 +194,9 @@ class Studio:
 
     def __init__(self, model_factory=None):
         if model_factory is None:
-            model_factory = studio_model_class()
+            from rigkit.sketch.model import RiggedModel
+
+            model_factory = RiggedModel
         self._factory = model_factory
         self.model = model_factory()
         self.lock = threading.Lock()
@@ -336,7 +338,9 @@ class Studio:
     def session_json(self) -> str:
         """The session file (canvas and operation log) as JSON text."""
         with self.lock:
-            return json.dumps(self.model.to_session(), indent=1) + "\n"
+            from rigkit.sketch.session import dumps_session
+
+            return dumps_session(self.model.to_session())
 
     def load_session(self, text: str) -> dict:
         """Replace the model by a replayed session file (JSON text); unchanged on error."""
@@ -348,7 +352,7 @@ class Studio:
         if isinstance(ops, list) and len(ops) > MAX_SESSION_OPERATIONS:
             raise RequestError(f"session file has {len(ops)} operations; at most {MAX_SESSION_OPERATIONS} are replayed",
                                "session")
-        new = replay_session(data, self._factory)  # a new model: the current one is untouched on error
+        new = replay_session(data)  # a new model: the current one is untouched on error
         with self.lock:
             self.model = new
             self._redo_depth = 0
@@ -368,7 +372,7 @@ class Studio:
         mesh = Mesh(g.V, g.F, source="import.glb")
         if not len(g.bone_names):
             raise RequestError("the GLB has no skin: import an OBJ with a TGF skeleton instead", "import")
-        skel = skeleton_from_glb(g.bone_heads, g.bone_parents, mesh, "import.glb", g.W)
+        skel = skeleton_from_glb(g.bone_heads, g.bone_parents, mesh, "import.glb", g.W, g.bone_tails)
         return self._import(mesh, skel, g.W)
 
     def import_obj_tgf(self, obj: str, tgf: str | None) -> dict:
@@ -387,11 +391,9 @@ class Studio:
         return self._import(mesh, skel, None)
 
     def _import(self, mesh, skel, W) -> dict:
-        mesh.require_closed_manifold("imported mesh")
-        new = self._factory()
-        if not hasattr(new, "add_rig"):
-            raise RequestError("this model cannot import rigs", "import")
-        new.add_rig(mesh, skel, W)
+        new = self._factory()  # a new model: the current one is untouched on error
+        for m, s, w in split_rig(mesh, skel, W):
+            new.add_rig(m, s, w)
         with self.lock:
             self.model = new
             self._redo_depth = 0
@@ -464,124 +466,126 @@ class Studio:
         return out
 
 
-def skeleton_from_glb(heads, parents, mesh, source, W=None):
-    """The skeleton of a glTF skin written like :func:`rigkit.io.gltf.write_glb` does.
+def skeleton_from_glb(heads, parents, mesh, source, W=None, tails=None):
+    """The skeleton of a glTF skin: one bone per skin joint node, from its head to its tail.
 
-    Each skin node is a *bone*, placed at its start joint and parented to
-    the bone whose tip it starts from. So bone ``i`` runs from its node to its
-    children's node position. A childless bone's tip is not stored in glTF:
-    it is put at 90 % of the extent, from the head towards their centroid, of
-    the vertices the bone dominates in ``W`` (without weights, or when the
-    bone dominates nothing: along the parent's direction, or towards the mesh
-    centre for a lone root, to 80 % of the mesh's reach). Bone order is the
-    skin's, so the file's weights apply unchanged.
+    Parameters
+    ----------
+    heads, parents : (b, 3), (b,) arrays
+        :attr:`rigkit.io.gltf.GlbData.bone_heads` / ``bone_parents``.
+    mesh : Mesh
+        The skinned mesh (for tail estimates).
+    source : str
+        Name used in error messages.
+    W : (n, b) array, optional
+        The file's weights (for tail estimates).
+    tails : (b, 3) array, optional
+        The bones' end points (:attr:`~rigkit.io.gltf.GlbData.bone_tails`,
+        exact for files written by :func:`rigkit.io.gltf.write_glb`). Without
+        them, a bone ends at its first child's head and a leaf bone's tip is
+        estimated (:func:`rigkit.io.gltf.estimate_bone_tails`).
+
+    Returns
+    -------
+    Skeleton
+        Bones in the skin's order (so the file's weights apply unchanged);
+        heads and tails closer than ``1e-9`` of the mesh's diagonal are one
+        joint, numbered in order of first appearance.
     """
     from rigkit.core.skeleton import Skeleton
+    from rigkit.io.gltf import estimate_bone_tails
 
-    heads = np.asarray(heads, dtype=np.float64)
-    parents = np.asarray(parents, dtype=np.int64)
+    heads = np.asarray(heads, dtype=np.float64).reshape(-1, 3)
     b = len(heads)
+    if tails is None:
+        tails = estimate_bone_tails(heads, parents, mesh.V, W)
+    tails = np.asarray(tails, dtype=np.float64).reshape(b, 3)
     tol = 1e-9 * max(mesh.bbox_diagonal, 1e-300)
-    dominant = None if W is None else np.argmax(np.asarray(W), axis=1)
-    C: list = []
+    P = np.empty((2 * b, 3))
+    P[0::2], P[1::2] = heads, tails
+    # coincident points (within tol, transitively) are one joint
+    from scipy.spatial import cKDTree
 
-    def joint(x):
-        for k, c in enumerate(C):
-            if np.linalg.norm(c - x) <= tol:
-                return k
-        C.append(np.asarray(x, dtype=np.float64))
-        return len(C) - 1
+    pairs = cKDTree(P).query_pairs(tol, output_type="ndarray") if b else np.zeros((0, 2), int)
+    label = np.arange(2 * b)
+    if len(pairs):
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
 
-    def leaf_tip(i):
-        h = heads[i]
-        if dominant is not None and (dominant == i).sum() >= 3:
-            X = mesh.V[dominant == i] - h
-            d = X.mean(axis=0)
-            n = float(np.linalg.norm(d))
-            if n > 1e-9 * mesh.bbox_diagonal:
-                d = d / n
-                return h + 0.9 * max(float((X @ d).max()), n) * d
-        p = parents[i]
-        d = h - heads[p] if p >= 0 else mesh.V.mean(axis=0) - h
-        n = float(np.linalg.norm(d))
-        d = d / n if n > 0 else np.array([0.0, 1.0, 0.0])
-        reach = float(((mesh.V - h) @ d).max())
-        return h + 0.8 * max(reach, 1e-3 * mesh.bbox_diagonal) * d
-
-    child = np.full(b, -1)
-    for i in range(b):
-        if parents[i] >= 0 and child[parents[i]] < 0:
-            child[parents[i]] = i
-    BE = []
-    for i in range(b):
-        h = joint(heads[i])
-        BE.append((h, joint(heads[child[i]] if child[i] >= 0 else leaf_tip(i))))
-    return Skeleton(np.asarray(C), np.asarray(BE, dtype=np.int64).reshape(-1, 2), source=source)
+        A = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(2 * b, 2 * b))
+        label = connected_components(A, directed=False)[1]
+    _, first, inv = np.unique(label, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # joints numbered by first appearance
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    C = P[first[order]]
+    BE = rank[inv].reshape(b, 2)
+    return Skeleton(C, BE, source=source)
 
 
-# ------------------------------------------------------- imported rigs as parts
-_MODEL_CLASS = None
+def split_rig(mesh, skeleton, W=None):
+    """Split a rig whose skeleton is a forest into one rig per tree (a model exported with several parts).
 
-
-def studio_model_class():
-    """:class:`rigkit.sketch.model.RiggedModel` plus :meth:`add_rig` (imported rigs as parts).
-
-    ``add_rig(mesh, skeleton, W=None)`` adds an imported closed mesh and its
-    skeleton as one more part (bone heat weights when ``W`` is None), as an
-    undoable operation ``{"op": "import_rig", "V", "F", "C", "BE", "W"}``
-    that :func:`replay_session` replays. (To move into the sketch library
-    once it has its own import operation.)
+    Each connected piece of the mesh goes to the skeleton tree carrying most
+    of its weight (without weights: the tree with the joint nearest to the
+    piece's centroid). Returns ``[(mesh, skeleton, W), ...]``, the input
+    itself when the skeleton is one tree or the pieces cannot be matched one
+    tree each (:meth:`RiggedModel.add_rig` then explains what is wrong).
     """
-    global _MODEL_CLASS
-    if _MODEL_CLASS is not None:
-        return _MODEL_CLASS
-    from rigkit.sketch.model import Part, RiggedModel
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
 
-    class StudioModel(RiggedModel):
-        def add_rig(self, mesh, skeleton, W=None) -> int:
-            from rigkit.core.rig import check_weights
-            from rigkit.skinning.heat import heat_weights
-
-            t = time.perf_counter()
-            mesh.require_closed_manifold("imported mesh")
-            if skeleton.n_bones == 0:
-                raise InputError("the imported skeleton has no bones", "import")
-            if W is None:
-                W = heat_weights(mesh, skeleton).W
-            W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "import")
-            W = np.clip(W, 0.0, None)
-            W = W / np.maximum(W.sum(axis=1, keepdims=True), 1e-300)
-            part = Part(mesh=mesh, skeleton=skeleton, W=W)
-            op = {"op": "import_rig", "V": mesh.V.round(7).tolist(), "F": mesh.F.tolist(),
-                  "C": skeleton.C.round(7).tolist(), "BE": skeleton.BE.tolist(), "W": W.round(6).tolist()}
-            self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
-            return len(self.parts) - 1
-
-    _MODEL_CLASS = StudioModel
-    return StudioModel
-
-
-def replay_session(data, factory=None):
-    """A new model from a session object: the library's operations plus ``import_rig``."""
     from rigkit.core.mesh import Mesh
     from rigkit.core.skeleton import Skeleton
-    from rigkit.sketch.session import parse_session
 
-    factory = factory or studio_model_class()
-    canvas, ops = parse_session(data, "session file")
-    model = factory(canvas) if isinstance(factory, type) else factory()
-    for k, op in enumerate(ops):
-        src = f"session file: operation {k}"
-        if isinstance(op, dict) and op.get("op") == "import_rig" and hasattr(model, "add_rig"):
-            try:
-                mesh = Mesh(np.asarray(op["V"], dtype=float), np.asarray(op["F"], dtype=np.int64), source=src)
-                skel = Skeleton(np.asarray(op["C"], dtype=float), np.asarray(op["BE"], dtype=np.int64), source=src)
-                W = np.asarray(op["W"], dtype=float) if op.get("W") is not None else None
-            except (KeyError, TypeError, ValueError) as exc:
-                if isinstance(exc, InputError):
-                    raise
-                raise InputError(f"malformed import_rig operation ({exc})", src) from None
-            model.add_rig(mesh, skel, W)
-        else:
-            model.apply(op, src)
-    return model
+    BE = skeleton.BE
+    nj = skeleton.n_joints
+    if skeleton.n_bones == 0:
+        return [(mesh, skeleton, W)]
+    A = coo_matrix((np.ones(len(BE)), (BE[:, 0], BE[:, 1])), shape=(nj, nj))
+    k, joint_tree = connected_components(A, directed=False)
+    used = np.zeros(nj, bool)
+    used[BE.ravel()] = True
+    if k - int((~used).sum()) <= 1 or len(skeleton.tree.cycle_bones):
+        return [(mesh, skeleton, W)]
+    bone_tree = joint_tree[BE[:, 0]]
+    trees = np.unique(bone_tree)
+    F, n = mesh.F, mesh.n_vertices
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]]])
+    _, vert_piece = connected_components(coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n)), directed=False)
+    pieces = np.unique(vert_piece)
+    if W is not None:
+        Wt = np.zeros((n, len(trees)))
+        for c, t in enumerate(trees):
+            Wt[:, c] = np.clip(np.asarray(W)[:, bone_tree == t], 0, None).sum(axis=1)
+        mass = np.zeros((len(pieces), len(trees)))
+        np.add.at(mass, vert_piece, Wt)
+        owner = trees[np.argmax(mass, axis=1)]
+    else:
+        cent = np.zeros((len(pieces), 3))
+        np.add.at(cent, vert_piece, mesh.V)
+        cent /= np.bincount(vert_piece)[:, None]
+        d = np.linalg.norm(cent[:, None] - skeleton.C[None, used], axis=2)
+        owner = joint_tree[np.flatnonzero(used)[np.argmin(d, axis=1)]]
+    if set(owner.tolist()) != set(trees.tolist()):
+        return [(mesh, skeleton, W)]
+    out = []
+    for t in trees:
+        vkeep = np.isin(vert_piece, pieces[owner == t])
+        vmap = np.cumsum(vkeep) - 1
+        fkeep = vkeep[F[:, 0]]
+        bkeep = bone_tree == t
+        jkeep = np.zeros(nj, bool)
+        jkeep[BE[bkeep].ravel()] = True
+        jmap = np.cumsum(jkeep) - 1
+        m = Mesh(mesh.V[vkeep], vmap[F[fkeep]], source=mesh.source)
+        s = Skeleton(skeleton.C[jkeep], jmap[BE[bkeep]], [nm for nm, b in zip(skeleton.names, bkeep) if b], skeleton.source)
+        out.append((m, s, None if W is None else np.asarray(W)[vkeep][:, bkeep]))
+    return out
+
+
+def replay_session(data):
+    """A new model replayed from a session object (:func:`rigkit.sketch.session.replay`)."""
+    from rigkit.sketch.session import replay
+
+    return replay(data, source="session file")
