@@ -184,3 +184,55 @@ class HermitianFactor:
 def factorize_hermitian(A: sp.spmatrix, order=None, what: str = "system") -> HermitianFactor:
     """Factorise a sparse Hermitian positive definite matrix (complex or real) once."""
     return HermitianFactor(A, order=order, what=what)
+
+
+def graph_fill_reducing_order(i: np.ndarray, j: np.ndarray, n: int) -> np.ndarray:
+    """A fill-reducing ordering (AMD) of the graph on ``n`` nodes with edges ``(i[k], j[k])``.
+
+    Same ordering as :func:`fill_reducing_order` of that graph's adjacency
+    matrix, built more cheaply: only the lower triangle of the pattern (which
+    is all CHOLMOD reads) and a simplicial symbolic analysis, since only the
+    permutation is wanted. Without CHOLMOD: reverse Cuthill-McKee.
+
+    Parameters
+    ----------
+    i, j : (e,) int arrays
+        Edges (either orientation; duplicates and self-loops are allowed).
+    n : int
+        Number of nodes.
+
+    Returns
+    -------
+    (n,) int64 permutation: ``order[k]`` is the node eliminated k-th.
+    """
+    i = np.asarray(i, dtype=np.int64)
+    j = np.asarray(j, dtype=np.int64)
+    diag = np.arange(n, dtype=np.int64)
+    rows = np.concatenate([np.maximum(i, j), diag])
+    cols = np.concatenate([np.minimum(i, j), diag])
+    pattern = sp.csc_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    if HAVE_CHOLMOD:
+        from sksparse.cholmod import analyze
+
+        pattern = pattern + sp.identity(n, format="csc") * n  # keep the values definite; only the pattern matters
+        return np.asarray(analyze(pattern.tocsc(), ordering_method="amd", mode="simplicial").P(), dtype=np.int64)
+    from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+    full = pattern + pattern.T
+    return np.asarray(reverse_cuthill_mckee(full.tocsr(), symmetric_mode=True), dtype=np.int64)
+
+
+def factorize_hermitian_lower(A_lower: sp.spmatrix, what: str = "system") -> HermitianFactor:
+    """Factorise a Hermitian positive definite matrix given by its lower triangle, in the given order.
+
+    ``A_lower`` holds the entries on and below the diagonal of ``A`` (the rest
+    is implied by ``A = A^H``); it is factorised as ordered (no permutation).
+    CHOLMOD reads only the lower triangle of a symmetric matrix, so this skips
+    assembling (and converting) the upper half. The SuperLU fallback rebuilds
+    the full matrix first.
+    """
+    A_lower = sp.csc_matrix(A_lower)
+    if not HAVE_CHOLMOD:  # pragma: no cover - depends on the machine
+        L = sp.tril(A_lower, format="csc")
+        A_lower = (L + L.conj().T - sp.diags(L.diagonal())).tocsc()
+    return HermitianFactor(A_lower, order="natural", what=what)

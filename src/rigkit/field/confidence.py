@@ -41,23 +41,30 @@ def project_bones(frames: FaceFrames, skeleton: Skeleton) -> tuple[np.ndarray, n
         Perpendicularity ``1 - |b^ . n_f|`` in [0, 1].
     """
     D = bone_directions(skeleton)
-    def dots(X):  # (m, 3) x (b, 3) -> (m, b) without a BLAS call (inner size 3)
-        return X[:, 0:1] * D[:, 0] + X[:, 1:2] * D[:, 1] + X[:, 2:3] * D[:, 2]
+
+    def dots(X):  # (m, 3) x (b, 3) -> (m, b); elementwise: BLAS threads cost more than they give at inner size 3
+        out = X[:, 0:1] * D[:, 0]
+        out += X[:, 1:2] * D[:, 1]
+        out += X[:, 2:3] * D[:, 2]
+        return out
 
     x = dots(frames.B1)  # in-plane components
     y = dots(frames.B2)
-    dn = np.abs(dots(frames.N))
-    r = np.hypot(x, y)
+    r = np.sqrt(x * x + y * y)
     inv = np.divide(1.0, r, out=np.zeros_like(r), where=r > 1e-12)
     v = np.empty(x.shape, np.complex128)
-    v.real = x * inv
-    v.imag = y * inv
-    return v, np.clip(1.0 - dn, 0.0, 1.0)
+    np.multiply(x, inv, out=v.real)
+    np.multiply(y, inv, out=v.imag)
+    p = np.abs(dots(frames.N))
+    np.subtract(1.0, p, out=p)
+    return v, np.clip(p, 0.0, 1.0, out=p)
 
 
 def face_weights(F: np.ndarray, W: np.ndarray) -> np.ndarray:
     """Per-face bone weights (m, b): mean of the face's vertex weights."""
-    return np.asarray(W)[np.asarray(F)].mean(axis=1)
+    W = np.asarray(W)
+    F = np.asarray(F)
+    return (W[F[:, 0]] + W[F[:, 1]] + W[F[:, 2]]) / 3.0
 
 
 def dominance(Wf: np.ndarray) -> np.ndarray:
@@ -91,6 +98,7 @@ def bone_confidence(frames: FaceFrames, F: np.ndarray, skeleton: Skeleton, W: np
     v, p = project_bones(frames, skeleton)
     Wf = face_weights(F, W)
     d = dominance(Wf)[:, None]
-    c = np.where((p >= CONFIDENCE_THRESHOLD) & (d >= CONFIDENCE_THRESHOLD), p * d, 0.0)
-    c = np.where(np.abs(v) > 0, c, 0.0)
+    # v = 0 exactly where the bone is normal to the face (then p = 0 < threshold as well)
+    keep = (p >= CONFIDENCE_THRESHOLD) & (d >= CONFIDENCE_THRESHOLD) & ((v.real != 0) | (v.imag != 0))
+    c = np.where(keep, p * d, 0.0)
     return v, Wf, c

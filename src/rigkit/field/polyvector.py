@@ -108,7 +108,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
-from rigkit.core.solvers import factorize_hermitian, fill_reducing_order
+from rigkit.core.solvers import factorize_hermitian, factorize_hermitian_lower, graph_fill_reducing_order
 
 #: relative Tikhonov weight added to every face (see the module docstring)
 REGULARISER = 1e-9
@@ -197,10 +197,25 @@ def alignment_terms(v: np.ndarray, kappa: np.ndarray):
         ``sum_b kappa/2 v^2``: the (X0, X2) entry of H.
     g0, g2 : (m,) complex
         Right-hand side ``-sum_b kappa/2 (v^4, v^2)``.
+
+    Notes
+    -----
+    Only the (face, bone) pairs with ``kappa > 0`` contribute (typically a
+    quarter of them), so the sums run over those pairs alone.
     """
-    k = 0.5 * kappa
-    v2 = v * v
-    return k.sum(1), (k * v2).sum(1), -(k * v2 * v2).sum(1), -(k * v2).sum(1)
+    m = kappa.shape[0]
+    f, b = np.nonzero(kappa)
+    k = 0.5 * kappa[f, b]
+    v2 = v[f, b]
+    v2 = v2 * v2
+    kv2 = k * v2
+    kv4 = kv2 * v2
+
+    def csum(z):
+        return np.bincount(f, z.real, m) + 1j * np.bincount(f, z.imag, m)
+
+    k02 = csum(kv2)
+    return np.bincount(f, k, m), k02, -csum(kv4), -k02
 
 
 def smoothness_matrix(m: int, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray, diam: np.ndarray, d: int) -> sp.csr_matrix:
@@ -283,33 +298,46 @@ def solve_polyvector(params: FieldParams, *, area, v, kappa, EF, ef, eg) -> tupl
 
     k0, k02, g0, g2 = alignment_terms(v, kappa)
     pos = face_positions(m, EF)
-    i0, i2 = 2 * pos, 2 * pos + 1  # X0_f, X2_f interleaved, faces in fill-reducing order
-    rows = [i0, i2, i0, i2]
-    cols = [i0, i2, i2, i0]
-    vals = [la * k0 + tau * area, la * k0 + (lo + tau) * area, la * k02, la * np.conj(k02)]
+    i0 = 2 * pos  # X0_f at 2 pos_f, X2_f at 2 pos_f + 1: interleaved, faces in fill-reducing order
+    # lower triangle of H only (CHOLMOD reads no more), every entry once: the
+    # smoothness diagonal is summed per face first, each edge gives one entry per degree
+    diag0 = la * k0 + tau * area
+    diag2 = la * k0 + (lo + tau) * area
+    rows = [i0, i0 + 1, i0 + 1]
+    cols = [i0, i0 + 1, i0]
+    vals = [None, None, la * np.conj(k02)]  # H[X2_f, X0_f] = conj(H[X0_f, X2_f])
     if ls > 0 and len(EF):
         f, g = EF[:, 0], EF[:, 1]
         dd = ls * diam
-        for d, idx in ((4, i0), (2, i2)):
-            off = -dd * (ef ** d) * np.conj(eg ** d)
-            rows += [idx[f], idx[g], idx[f], idx[g]]
-            cols += [idx[f], idx[g], idx[g], idx[f]]
-            vals += [dd, dd, off, np.conj(off)]
-    H = sp.csc_matrix((np.concatenate(vals).astype(np.complex128), (np.concatenate(rows), np.concatenate(cols))),
-                      shape=(2 * m, 2 * m))
+        dsum = np.bincount(f, dd, m) + np.bincount(g, dd, m)
+        diag0 = diag0 + dsum
+        diag2 = diag2 + dsum
+        pf, pg = pos[f], pos[g]
+        g_first = pf < pg  # the lower entry sits in the row of the face ordered later
+        hi = np.where(g_first, pg, pf)
+        lw = np.where(g_first, pf, pg)
+        e2 = ef * ef
+        c2 = np.conj(eg * eg)
+        for d, (a, c), sh in ((4, (e2 * e2, c2 * c2), 0), (2, (e2, c2), 1)):
+            off = -dd * (a * c)  # H[X_f, X_g] = -D_e e_f^d conj(e_g)^d
+            rows.append(2 * hi + sh)
+            cols.append(2 * lw + sh)
+            vals.append(np.where(g_first, np.conj(off), off))
+    vals[0], vals[1] = diag0, diag2
+    H = sp.csc_matrix((np.concatenate(vals).astype(np.complex128, copy=False),
+                       (np.concatenate(rows), np.concatenate(cols))), shape=(2 * m, 2 * m))
     rhs = np.empty(2 * m, np.complex128)
     rhs[i0] = la * g0
-    rhs[i2] = la * g2
-    z = factorize_hermitian(H, order="natural", what="PolyVector").solve(rhs)
-    return z[i0], z[i2], SolveInfo("linear", True, tau)
+    rhs[i0 + 1] = la * g2
+    z = factorize_hermitian_lower(H, what="PolyVector").solve(rhs)
+    return z[i0], z[i0 + 1], SolveInfo("linear", True, tau)
 
 
 def face_positions(m: int, EF: np.ndarray) -> np.ndarray:
     """Position of every face in a fill-reducing order of the face adjacency graph."""
     if len(EF) == 0:
         return np.arange(m)
-    G = sp.csc_matrix((np.ones(len(EF)), (EF[:, 0], EF[:, 1])), shape=(m, m))
-    order = fill_reducing_order(G)
+    order = graph_fill_reducing_order(EF[:, 0], EF[:, 1], m)
     pos = np.empty(m, np.int64)
     pos[order] = np.arange(m)
     return pos
