@@ -52,10 +52,10 @@ def test_cut_gives_two_valid_parts(worm_cut):
 
 def original_bone_of(before, p):
     """For each bone of piece ``p``, the bone of ``before`` it lies on (both ends on that segment)."""
-    from rigkit.sketch.weights import point_segment_distance
+    from rigkit.skinning.weights import point_segment_distances
 
     C0, BE0 = before.skeleton.C, before.skeleton.BE
-    D = point_segment_distance(p.skeleton.C, C0[BE0[:, 0]], C0[BE0[:, 1]])  # (joints, old bones)
+    D = point_segment_distances(p.skeleton.C, C0[BE0[:, 0]], C0[BE0[:, 1]])[0]  # (joints, old bones)
     return np.array([int(np.argmin(D[a] + D[b])) for a, b in p.skeleton.BE])
 
 

@@ -50,13 +50,12 @@ def massmatrix(V: np.ndarray, F: np.ndarray, kind: str = "barycentric") -> sp.di
 
 
 def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Area-weighted vertex normals (unit length; zero where undefined)."""
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    out = np.zeros_like(V)
-    for k in range(3):
-        np.add.at(out, F[:, k], N)
-    norm = np.linalg.norm(out, axis=1, keepdims=True)
-    return np.divide(out, norm, out=np.zeros_like(out), where=norm > 0)
+    """Area-weighted unit vertex normals (zero where undefined)."""
+    FN = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    idx = F.ravel()
+    N = np.stack([np.bincount(idx, weights=np.repeat(FN[:, k], 3), minlength=len(V)) for k in range(3)], axis=1)
+    norm = np.linalg.norm(N, axis=1, keepdims=True)
+    return np.divide(N, norm, out=np.zeros_like(N), where=norm > 0)
 
 
 def winding_number(V: np.ndarray, F: np.ndarray, Q: np.ndarray) -> np.ndarray:
@@ -69,12 +68,3 @@ def winding_number(V: np.ndarray, F: np.ndarray, Q: np.ndarray) -> np.ndarray:
     return np.asarray(
         igl.winding_number(np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64), Q)
     ).ravel()
-
-
-def vertex_adjacency(F: np.ndarray, n: int) -> sp.csr_matrix:
-    """Symmetric 0/1 vertex adjacency matrix."""
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
-    A = sp.csr_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    A = ((A + A.T) > 0).astype(np.float64)
-    return A.tocsr()

@@ -101,6 +101,10 @@ class EdgeTopology:
         Vertices referenced by a face.
     euler_characteristic : int
         ``V - E + F`` over the used vertices.
+    EH : (e, 2) int array or None
+        The half-edges of every interior edge, ``3 f + k`` standing for
+        ``F[f, k] -> F[f, (k + 1) % 3]``: column 0 is ``a -> b`` (in
+        ``EF[:, 0]``), column 1 is ``b -> a`` (in ``EF[:, 1]``).
     """
 
     EV: np.ndarray
@@ -110,6 +114,7 @@ class EdgeTopology:
     angle_defect: np.ndarray
     used_vertex: np.ndarray
     euler_characteristic: int
+    EH: np.ndarray | None = None
 
     @property
     def is_closed(self) -> bool:
@@ -206,16 +211,40 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     n_edges = len(EV) + n_boundary
     euler = int(used.sum()) - n_edges + m
     return EdgeTopology(EV=EV, EF=EF, boundary_vertex=boundary_vertex, n_boundary_edges=n_boundary,
-                        angle_defect=defect, used_vertex=used, euler_characteristic=euler)
+                        angle_defect=defect, used_vertex=used, euler_characteristic=euler,
+                        EH=np.stack([sel, twin[sel]], axis=1))
 
 
-def edge_vectors_in_frames(V: np.ndarray, frames: FaceFrames, topo: EdgeTopology) -> tuple[np.ndarray, np.ndarray]:
+def edge_vectors_in_frames(V: np.ndarray, frames: FaceFrames, topo: EdgeTopology,
+                           F: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Unit interior-edge vector ``V[b] - V[a]`` in the frames of its two faces.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    frames : FaceFrames
+    topo : EdgeTopology
+    F : (m, 3) int array, optional
+        The faces. With them (and ``topo.EH``) the three edges of every face
+        are expressed in its frame once and each interior edge picks its two
+        half-edges, instead of gathering 3D vectors and frames per edge.
 
     Returns
     -------
     ef, eg : (e,) complex arrays of modulus 1.
     """
+    if F is not None and topo.EH is not None:
+        V = np.asarray(V, dtype=np.float64)
+        m = len(F)
+        Ec = np.empty((m, 3), np.complex128)
+        for k in range(3):  # half-edge k of every face, in its frame
+            e = V[F[:, (k + 1) % 3]] - V[F[:, k]]
+            Ec[:, k].real = np.einsum("ij,ij->i", e, frames.B1)
+            Ec[:, k].imag = np.einsum("ij,ij->i", e, frames.B2)
+        Ec = Ec.reshape(-1)
+        ef = Ec[topo.EH[:, 0]]
+        eg = -Ec[topo.EH[:, 1]]  # the twin half-edge runs b -> a
+        return ef / np.abs(ef), eg / np.abs(eg)
     E = V[topo.EV[:, 1]] - V[topo.EV[:, 0]]
     E = E / np.linalg.norm(E, axis=1)[:, None]
     f, g = topo.EF[:, 0], topo.EF[:, 1]

@@ -267,7 +267,7 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
 
     t = time.perf_counter()
     frames = face_frames(Vs, mesh.F)
-    ef, eg = edge_vectors_in_frames(Vs, frames, topo)
+    ef, eg = edge_vectors_in_frames(Vs, frames, topo, mesh.F)
     v, Wf, c = bone_confidence(frames, mesh.F, sk, np.clip(W, 0.0, 1.0))
     kappa = c * Wf * frames.area[:, None]
     tm["frames_confidence"] = time.perf_counter() - t

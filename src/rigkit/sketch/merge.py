@@ -34,7 +34,8 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part."""
     from rigkit.sketch.cut import _ring, _smooth
     from rigkit.sketch.model import Part
-    from rigkit.sketch.weights import local_heat, point_segment_distance
+    from rigkit.sketch.weights import local_heat
+    from rigkit.skinning.weights import point_segment_distances
 
     A, B = target, part
     CA, CB = A.skeleton.C, B.skeleton.C + shift
@@ -112,7 +113,7 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     BE = np.vstack([A.skeleton.BE, remapB[B.skeleton.BE]])
     skel = Skeleton(C, BE)
     # local heat with the bones near the seam
-    Ds = point_segment_distance(V[seam], C[BE[:, 0]], C[BE[:, 1]]) if seam.any() else np.zeros((0, len(BE)))
+    Ds = point_segment_distances(V[seam], C[BE[:, 0]], C[BE[:, 1]])[0] if seam.any() else np.zeros((0, len(BE)))
     near = set(np.flatnonzero(np.any(BE == ka, axis=1)).tolist())
     if len(Ds):
         reach = 2.0 * np.max(Ds.min(axis=1))

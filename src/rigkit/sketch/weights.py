@@ -23,19 +23,10 @@ import scipy.sparse as sp
 
 from rigkit.core.operators import cotmatrix, massmatrix
 from rigkit.core.solvers import factorize
+from rigkit.skinning.weights import point_segment_distances
 
 #: weights below this are set to zero (and rows renormalised) after a solve
 PRUNE = 1e-4
-
-
-def point_segment_distance(Q, A, B):
-    """(n, b) distances from points ``Q`` (n, 3) to segments ``A``-``B`` (b, 3)."""
-    AB = B - A
-    L2 = np.maximum(np.einsum("ij,ij->i", AB, AB), 1e-300)
-    AQ = Q[:, None, :] - A[None]
-    t = np.clip(np.einsum("ijk,jk->ij", AQ, AB) / L2, 0.0, 1.0)
-    D = AQ - t[..., None] * AB[None]
-    return np.sqrt(np.einsum("ijk,ijk->ij", D, D))
 
 
 def _indicator(D, bones=None):
@@ -107,7 +98,7 @@ def local_heat(V, F, W, free, C, BE, bones, c: float = 1.0):
     L = L.tocsr()
     ring = np.unique(L[fi].indices)
     ki = ring[~free[ring]]
-    D = point_segment_distance(V[fi], C[BE[:, 0]], C[BE[:, 1]])
+    D = point_segment_distances(V[fi], C[BE[:, 0]], C[BE[:, 1]])[0]
     P, dmin = _indicator(D, np.asarray(bones))
     scale = np.sqrt(np.mean(m[fi]))
     H = c / np.maximum(dmin, 1e-3 * scale) ** 2

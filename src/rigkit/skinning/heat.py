@@ -20,7 +20,7 @@ import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
-from rigkit.core.operators import cotmatrix, massmatrix
+from rigkit.core.operators import cotmatrix, massmatrix, vertex_normals
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
 from rigkit.skinning.weights import (
@@ -34,15 +34,6 @@ from rigkit.skinning.weights import (
 
 #: Pinocchio counts every visible bone within this factor of the nearest one.
 TIE_RATIO = 1.0001
-
-
-def _vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Area-weighted unit vertex normals (bincount, no Python loop)."""
-    FN = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    idx = F.ravel()
-    N = np.stack([np.bincount(idx, weights=np.repeat(FN[:, k], 3), minlength=len(V)) for k in range(3)], axis=1)
-    norm = np.linalg.norm(N, axis=1, keepdims=True)
-    return np.divide(N, norm, out=np.zeros_like(N), where=norm > 0)
 
 
 def _from_inside(src: np.ndarray, dst: np.ndarray, normal: np.ndarray) -> np.ndarray:
@@ -163,7 +154,7 @@ def visible_nearest_bones(
     D, T = point_segment_distances(V, A, B)
     if skip is None:
         skip = 0.1 * mean_edge_length(V, F)
-    N = _vertex_normals(V, F)
+    N = vertex_normals(V, F)
     if tree is None:
         tree = igl.AABB()
         tree.init(V, F)
