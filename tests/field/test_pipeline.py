@@ -87,3 +87,44 @@ def test_reads_directional_reference_rawfield(data_dir):
     assert raw.shape == (mesh.n_faces, 4, 3)
     # tangent vectors: no normal component
     assert np.abs(np.einsum("fkj,fj->fk", raw, mesh.face_normals)).max() < 1e-4 * np.abs(raw).max()
+
+
+def test_ray_winding_numbers_equal_the_solid_angle_sum(knight, eight):
+    """The ray count for closed meshes agrees with the exact generalised winding number,
+    also for rays that graze vertices (points sharing a vertex's y and z)."""
+    from rigkit.field.pipeline import winding_numbers
+
+    rng = np.random.default_rng(3)
+    for mesh in (knight[0], eight[0]):
+        lo, hi = mesh.V.min(0), mesh.V.max(0)
+        Q = rng.uniform(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo), (40, 3))
+        grazing = mesh.V[rng.choice(mesh.n_vertices, 10, replace=False)].copy()
+        grazing[:, 0] = rng.uniform(lo[0], hi[0], 10)  # same y, z as a vertex: the ray hits it
+        Q = np.concatenate([Q, grazing, mesh.V[:3]])  # and three points on the surface
+        ray = winding_numbers(mesh.V, mesh.F, Q, closed=True)
+        exact = winding_numbers(mesh.V, mesh.F, Q)
+        assert np.allclose(ray, exact, atol=1e-9)
+        assert np.allclose(ray[:50], np.rint(ray[:50]))  # off the surface: integers
+        assert 0 < (ray[:40] > 0.5).sum() < 40
+
+
+def test_edge_topology_against_a_dictionary_of_half_edges(eight):
+    from rigkit.field.frames import edge_topology
+
+    mesh = eight[0]
+    topo = edge_topology(mesh)
+    half = {}
+    for f, tri in enumerate(mesh.F.tolist()):
+        for k in range(3):
+            half[(tri[k], tri[(k + 1) % 3])] = (f, 3 * f + k)
+    want = sorted((a, b, half[(a, b)][0], half[(b, a)][0]) for (a, b) in half if a < b)
+    got = sorted(map(tuple, np.concatenate([topo.EV, topo.EF], axis=1).tolist()))
+    assert got == want
+    # the half-edges: EH[:, 0] runs a -> b in EF[:, 0], EH[:, 1] runs b -> a in EF[:, 1]
+    a_of = mesh.F.reshape(-1)
+    b_of = mesh.F[:, [1, 2, 0]].reshape(-1)
+    assert (a_of[topo.EH[:, 0]] == topo.EV[:, 0]).all() and (b_of[topo.EH[:, 0]] == topo.EV[:, 1]).all()
+    assert (a_of[topo.EH[:, 1]] == topo.EV[:, 1]).all() and (b_of[topo.EH[:, 1]] == topo.EV[:, 0]).all()
+    assert (topo.EH // 3 == topo.EF).all()
+    assert topo.euler_characteristic == -2 and topo.is_closed
+    assert np.isclose(topo.angle_defect.sum(), 2 * np.pi * topo.euler_characteristic)

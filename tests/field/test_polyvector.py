@@ -214,3 +214,26 @@ def test_presets():
     assert FieldParams.preset("smoothness").lambda_smooth == 0.999
     with pytest.raises(InputError, match="unknown preset"):
         FieldParams.preset("fancy")
+
+
+def test_lower_triangle_hermitian_factor_and_graph_order():
+    """The solver path the field uses: AMD order of a graph, Hermitian factor from the lower triangle."""
+    import scipy.sparse as sp
+
+    from rigkit.core.solvers import factorize_hermitian_lower, graph_fill_reducing_order
+
+    rng = np.random.default_rng(11)
+    n = 60
+    i, j = rng.integers(0, n, 200), rng.integers(0, n, 200)
+    order = graph_fill_reducing_order(i, j, n)
+    assert np.array_equal(np.sort(order), np.arange(n))
+    keep = i != j
+    vals = rng.normal(size=keep.sum()) + 1j * rng.normal(size=keep.sum())
+    A = sp.coo_matrix((vals, (i[keep], j[keep])), shape=(n, n)).tocsc()
+    A = A + A.conj().T
+    A = A + sp.diags(np.abs(A).sum(axis=1).A1 + 1.0)  # Hermitian, diagonally dominant
+    A = A[order][:, order].tocsc()
+    b = rng.normal(size=n) + 1j * rng.normal(size=n)
+    x = factorize_hermitian_lower(sp.tril(A, format="csc")).solve(b)
+    assert np.allclose(A @ x, b, atol=1e-10)
+    assert np.allclose(x, np.linalg.solve(A.toarray(), b), atol=1e-10)

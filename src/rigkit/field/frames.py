@@ -171,7 +171,7 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
     h = a.size
     lo = np.minimum(a, b)
     key = lo * n + (a + b - lo)
-    order = np.argsort(key, kind="stable")
+    order = np.argsort(key)  # the order inside a group does not matter (twins are symmetric)
     sk = key[order]
     same = sk[1:] == sk[:-1]  # half-edges order[i], order[i+1] share an edge
     if h > 2 and (same[1:] & same[:-1]).any():

@@ -33,7 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray,
+                       theta: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Principal matching and effort on every interior edge.
 
     Parameters
@@ -44,6 +45,8 @@ def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.nda
         Faces ``(f, g)`` of every interior edge.
     ef, eg : (e,) complex
         Unit edge vector in the frames of ``f`` and ``g``.
+    theta : (m, N) float, optional
+        ``np.angle(Z)`` when the caller has it already.
 
     Returns
     -------
@@ -53,14 +56,20 @@ def principal_matching(Z: np.ndarray, EF: np.ndarray, ef: np.ndarray, eg: np.nda
         The principal effort, summed over the ``N`` vectors.
     """
     N = Z.shape[1]
-    th = np.angle(Z)  # (m, N)
+    th = np.angle(Z) if theta is None else theta  # (m, N)
     t = np.angle(eg) - np.angle(ef)  # transport angle of every edge
     thf = th[EF[:, 0]] + t[:, None]  # transported angles of f's vectors
     thg = th[EF[:, 1]]
-    shift = (np.arange(N)[:, None] + np.arange(N)[None, :]) % N  # [m, i] -> i + m
-    d = thg[:, shift] - thf[:, None, :]  # (e, N matchings, N vectors)
-    d -= (2.0 * np.pi) * np.round(d / (2.0 * np.pi))  # wrap to [-pi, pi]
-    eff = d.sum(axis=2)
+    eff = np.empty((len(EF), N))
+    d = np.empty_like(thf)
+    w = np.empty_like(thf)
+    for k in range(N):  # matching k: vector i of f -> vector i + k of g
+        np.subtract(np.roll(thg, -k, axis=1), thf, out=d)
+        np.divide(d, 2.0 * np.pi, out=w)
+        np.rint(w, out=w)
+        w *= 2.0 * np.pi
+        d -= w  # wrapped to [-pi, pi]
+        eff[:, k] = d.sum(axis=1)
     matching = np.argmin(np.abs(eff), axis=1)
     effort = np.take_along_axis(eff, matching[:, None], axis=1)[:, 0]
     return matching.astype(np.int64), effort

@@ -278,8 +278,8 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
 
     t = time.perf_counter()
     u1, u2 = polyvector_roots(X0, X2)
-    Z = ccw_vectors(u1, u2)
-    matching, effort = principal_matching(Z, topo.EF, ef, eg)
+    Z, theta = ccw_vectors(u1, u2, return_angles=True)
+    matching, effort = principal_matching(Z, topo.EF, ef, eg, theta)
     interior = topo.used_vertex & ~topo.boundary_vertex
     sings = singularities(effort, topo.EV, topo.angle_defect, interior, N_DIRECTIONS)
     tm["matching"] = time.perf_counter() - t
@@ -289,7 +289,11 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     E = energies(X0, X2, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg, diam=diam)
     E["total"] = (params.lambda_align * E["alignment"] + params.lambda_smooth * E["smoothness"]
                   + params.lambda_orth * E["orthogonality"])
-    raw = frames.to_3d(Z)
+    if np.array_equal(Z[:, 2:], -Z[:, :2]):  # sorted u, v, -u, -v: the second pair is the first negated
+        half = frames.to_3d(Z[:, :2])
+        raw = np.concatenate([half, -half], axis=1)
+    else:  # not antipodal pairs (cannot happen for sorted u, v, -u, -v; kept as the general path)
+        raw = frames.to_3d(Z)
     # faces nothing but the regulariser constrains (only without smoothness): zero PolyVector
     undetermined = 0
     if info.mode == "linear" and params.lambda_smooth == 0:

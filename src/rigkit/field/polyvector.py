@@ -69,13 +69,23 @@ The objective :math:`\lambda_a E_a + \lambda_s E_s + \lambda_o E_o` is the
 Hermitian quadratic form :math:`x^{\mathsf H} H x - 2\,\mathrm{Re}(x^{\mathsf H} g) + \mathrm{const}`;
 its minimiser solves :math:`H x = g`. ``H`` (``2F x 2F``, ``X0_f, X2_f``
 interleaved per face, faces in an AMD order of the face adjacency graph) is
-assembled in one shot (COO) and factorised by CHOLMOD in complex Hermitian
-mode (:func:`rigkit.core.solvers.factorize_hermitian`). Measured on the full
+assembled in one shot (COO, lower triangle only, every entry once) and
+factorised by CHOLMOD in complex Hermitian mode
+(:func:`rigkit.core.solvers.factorize_hermitian_lower`). Measured on the full
 armadillo (86k faces) on the 2-core machine: the real symmetric form of twice
 the size, :math:`\begin{pmatrix}H_r & -H_i\\ H_i & H_r\end{pmatrix}`, took
 2.7-5.7 s to factorise, the complex form 0.8-1.7 s; ordering the face graph
 and expanding it to the 2x2 blocks beats CHOLMOD's own ordering of the whole
-matrix (0.08 s instead of 0.4-2 s).
+matrix (0.08 s instead of 0.4-2 s). Orderings compared by the factor's
+flops (complex multiply-adds): face-graph AMD 6.0e8 (ordering 0.06 s),
+METIS 5.3e8 (0.45-0.6 s), CHOLMOD's nested dissection 5.0e8 (0.5-0.75 s);
+AMD, METIS and nested dissection of the whole 2F graph 6.8e8, 4.6e8, 4.7e8
+(0.16, 1.1, 1.3 s). The 17 % fewer flops never pay for the slower orderings,
+so AMD stays. Supernodal beats simplicial (0.43 vs 0.9 s). Conjugate
+gradients preconditioned by the exact ``X0`` and ``X2`` diagonal blocks (two
+half-size factorisations, themselves 0.5 s) needed 37 iterations for the
+default weights and 475 for the alignment preset: the per-face coupling of
+``X0`` and ``X2`` by the alignment term is strong, so the direct solve stays.
 
 Regulariser. ``H`` can be singular: a face whose bones all have zero
 confidence and ``lambda_smooth = 0`` leaves ``X0`` free; a single bone per
@@ -235,13 +245,19 @@ def energies(X0, X2, *, area, v, kappa, EF, ef, eg, diam) -> dict:
     -------
     dict with ``alignment``, ``smoothness``, ``orthogonality`` (unweighted).
     """
-    v2 = v * v
-    Pv = v2 * v2 + X2[:, None] * v2 + X0[:, None]
-    Ea = float(np.sum(0.5 * kappa * np.abs(Pv) ** 2))
+    def abs2(z):
+        return z.real * z.real + z.imag * z.imag
+
+    fa, b = np.nonzero(kappa)  # only pairs with kappa > 0 contribute
+    v2 = v[fa, b]
+    v2 = v2 * v2
+    Pv = v2 * v2 + X2[fa] * v2 + X0[fa]
+    Ea = float(np.sum(0.5 * kappa[fa, b] * abs2(Pv)))
     f, g = EF[:, 0], EF[:, 1]
-    Es = float(np.sum(diam * (np.abs(X0[f] * np.conj(ef) ** 4 - X0[g] * np.conj(eg) ** 4) ** 2
-                              + np.abs(X2[f] * np.conj(ef) ** 2 - X2[g] * np.conj(eg) ** 2) ** 2)))
-    Eo = float(np.sum(area * np.abs(X2) ** 2))
+    cf2 = np.conj(ef * ef)
+    cg2 = np.conj(eg * eg)
+    Es = float(np.sum(diam * (abs2(X0[f] * (cf2 * cf2) - X0[g] * (cg2 * cg2)) + abs2(X2[f] * cf2 - X2[g] * cg2))))
+    Eo = float(np.sum(area * abs2(X2)))
     return {"alignment": Ea, "smoothness": Es, "orthogonality": Eo}
 
 
@@ -387,9 +403,15 @@ def polyvector_roots(X0: np.ndarray, X2: np.ndarray) -> tuple[np.ndarray, np.nda
     return np.sqrt(w1), np.sqrt(w2)
 
 
-def ccw_vectors(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """The four vectors ``u, v, -u, -v`` (m, 4) sorted counter-clockwise by angle."""
+def ccw_vectors(u: np.ndarray, v: np.ndarray, return_angles: bool = False):
+    """The four vectors ``u, v, -u, -v`` (m, 4) sorted counter-clockwise by angle.
+
+    With ``return_angles`` also their angles (m, 4), ``np.angle`` of the result.
+    """
     Z = np.stack([u, v, -u, -v], axis=1)
     ang = np.angle(Z)
     order = np.argsort(ang, axis=1, kind="stable")
-    return np.take_along_axis(Z, order, axis=1)
+    Z = np.take_along_axis(Z, order, axis=1)
+    if return_angles:
+        return Z, np.take_along_axis(ang, order, axis=1)
+    return Z
