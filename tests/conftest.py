@@ -30,3 +30,12 @@ def gltf_validate():
 
     require_validator()  # fail early, with install instructions, if node or the package is missing
     return validate_glb
+
+
+@pytest.fixture(scope="session")
+def arm(data_dir):
+    """libigl's arm: mesh, skeleton and the shipped weights (read once per run)."""
+    from rigkit.io import read_dmat, read_mesh, read_tgf
+
+    d = data_dir / "rigs" / "arm"
+    return read_mesh(d / "arm.obj"), read_tgf(d / "arm.tgf"), read_dmat(d / "arm-weights.dmat")

@@ -58,14 +58,6 @@ def inner_point(mesh: Mesh, vertex: int, depth: float) -> np.ndarray:
 
 
 @pytest.fixture(scope="session")
-def arm(data_dir):
-    from rigkit.io import read_dmat, read_mesh, read_tgf
-
-    d = data_dir / "rigs" / "arm"
-    return read_mesh(d / "arm.obj"), read_tgf(d / "arm.tgf"), read_dmat(d / "arm-weights.dmat")
-
-
-@pytest.fixture(scope="session")
 def knight(data_dir):
     """decimated-knight with a two-bone rig through its inside and distance weights."""
     from rigkit.core.operators import winding_number

@@ -11,7 +11,6 @@ import pytest
 import trimesh
 
 from rigkit.core import InputError, Mesh, Skeleton
-from rigkit.io import read_dmat, read_mesh, read_tgf
 from rigkit.io.gltf import GlbData, read_glb, skin_influences, write_glb
 from tests.gltf_tools import SCRIPT, require_validator
 
@@ -19,12 +18,6 @@ from tests.gltf_tools import SCRIPT, require_validator
 def _assert_clean(report):
     assert report["numErrors"] == 0, report["errors"]
     assert report["numWarnings"] == 0, report["warnings"]
-
-
-@pytest.fixture(scope="module")
-def arm(data_dir):
-    d = data_dir / "rigs" / "arm"
-    return read_mesh(d / "arm.obj"), read_tgf(d / "arm.tgf"), read_dmat(d / "arm-weights.dmat")
 
 
 @pytest.fixture(scope="module")

@@ -16,14 +16,6 @@ from tests.sketch.test_cut_merge import check_part
 
 
 @pytest.fixture(scope="module")
-def arm(data_dir):
-    from rigkit.io import read_dmat, read_mesh, read_tgf
-
-    d = data_dir / "rigs" / "arm"
-    return read_mesh(d / "arm.obj"), read_tgf(d / "arm.tgf"), read_dmat(d / "arm-weights.dmat")
-
-
-@pytest.fixture(scope="module")
 def worm_part():
     """A sketched part, to be re-imported without its weights."""
     m = RiggedModel((800, 600))

@@ -11,7 +11,6 @@ Screenshots of every step are left in the test's output folder and copied to
 
 from __future__ import annotations
 
-import base64
 import json
 import os
 import shutil
@@ -164,7 +163,7 @@ def test_undo_redo(session):
 
 def test_exported_glb_validates(session, gltf_validate):
     results, out, _ = session
-    rec = step(results, "export")
+    step(results, "export")  # the export step ran and recorded its result
     report = gltf_validate(out / "model.glb")
     assert report["numErrors"] == 0, report["errors"]
     from rigkit.io.gltf import read_glb

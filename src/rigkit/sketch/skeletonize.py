@@ -159,7 +159,6 @@ def skeleton_from_axis(axis: ChordalAxis, params: SkeletonParams = SkeletonParam
     brad = {}  # bone -> largest radius along the piece of axis it replaces
     for c in chains:
         keep = _dp(X, R, c, params.dp)
-        kept = [c[k] for k in keep]
         for k0, k1 in zip(keep[:-1], keep[1:]):
             e = (c[k0], c[k1])
             bones.append(e)

@@ -52,7 +52,6 @@ def prune(W, threshold=PRUNE):
 
 def _region_system(V, F, free):
     """Cotangent Laplacian and mass restricted to the faces touching ``free`` vertices."""
-    n = len(V)
     touch = free[F].any(axis=1)
     Fl = F[touch]
     L = cotmatrix(V, Fl)

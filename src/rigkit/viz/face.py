@@ -5,7 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from rigkit.viz.render import new_figure, render_mesh, save_figure
+from rigkit.viz.render import render_mesh, save_figure
 
 
 def plot_face_rig(path, neutral, F, prior, refined, names, *, k: int = 3, view=(5.0, 0.0)) -> None:
