@@ -62,6 +62,26 @@ def test_solver_agrees_with_libigl_bbw(small_arm):
     assert np.abs(W.sum(1) - 1).max() < 1e-3
 
 
+def test_worker_processes_give_the_weights_of_the_serial_solver(small_arm):
+    mesh, sk = small_arm
+    TV, TT, b, bc, _ = tetrahedralize_with_bones(mesh, sk)
+    W1, s1 = bbw_solve(TV, TT, b, bc, workers=1)
+    W2, s2 = bbw_solve(TV, TT, b, bc, workers=2)
+    # Same steps; only BLAS summation order (1 thread vs 2) may differ.
+    assert s1["iterations"] == s2["iterations"]
+    np.testing.assert_allclose(W2, W1, atol=1e-9)
+
+
+def test_early_stop_stays_close_to_the_fully_converged_weights(small_arm):
+    mesh, sk = small_arm
+    TV, TT, b, bc, _ = tetrahedralize_with_bones(mesh, sk)
+    W0, s0 = bbw_solve(TV, TT, b, bc, xtol=0.0, workers=1)
+    W1, s1 = bbw_solve(TV, TT, b, bc, workers=1)  # default xtol
+    assert s0["converged"] and s1["converged"]
+    assert sum(s1["iterations"]) <= sum(s0["iterations"])
+    assert np.abs(W1 - W0).max() < 1e-4
+
+
 def test_weights_are_a_partition_of_unity(small_arm):
     mesh, sk = small_arm
     r = compute_weights(mesh, sk, method="bbw")

@@ -310,7 +310,7 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, loose=None):
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, loose=None, xtol=0.0):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
@@ -326,6 +326,15 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     3e-6): the loose phase leaves a too-large contact set, which the tight
     phase can only shrink by the two-ring band where multipliers are
     non-zero per step, whereas bound violations are fixed globally.
+
+    ``xtol`` (if positive) also stops once two consecutive steps each moved
+    the clipped iterate by less than ``xtol`` (max norm). The last steps of
+    the method only trade sign flips of multipliers of order 1e-6 along the
+    contact boundary; on the shared rigs (hand, arm, elephant, cheburashka,
+    all bones) ``xtol=1e-5`` cut 16-34 % of the steps and the result stayed
+    within 6e-5 of the fully converged one. A bare multiplier tolerance is
+    not a safe stop instead: Q is ill-conditioned, and on cheburashka a
+    diagonal-scaled multiplier of 8e-5 still hid a weight change of 0.8.
 
     Returns
     -------
@@ -343,6 +352,7 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     for phase_tol in phases:
         converged = False
         seen: set = set()
+        prev, still = None, 0
         while total < max_iter:
             total += 1
             fixed = Alo | Ahi
@@ -358,6 +368,13 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
             if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
                 converged = True
                 break
+            if xtol > 0:
+                xc = np.clip(x, lo, hi)
+                still = still + 1 if prev is not None and np.abs(xc - prev).max() < xtol else 0
+                prev = xc
+                if still >= 2:
+                    converged = True
+                    break
             key = hash((Alo.tobytes(), Ahi.tobytes()))
             if key in seen:
                 # Cycling (Q is not an M-matrix): take a more cautious step,
@@ -376,6 +393,33 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     return np.clip(x, lo, hi), total, converged
 
 
+#: Free variables from which the bounds stage goes to worker processes by default
+#: (below, starting the workers costs more than it saves).
+PARALLEL_MIN_FREE = 3000
+
+
+def _bound_bone(shared, j):
+    red, Fr, X0, opts = shared
+    return _box_qp_active_set(red, Fr[:, j], X0[:, j], **opts)
+
+
+def _solve_bounds(red, Fr, X0, todo, opts, workers):
+    """``{bone: (x, iterations, converged)}`` for the bones in ``todo``.
+
+    Bones are independent QPs. Threads would not overlap them (scikit-sparse
+    holds the GIL while CHOLMOD factorises), so with ``workers`` > 1 they go
+    to worker processes with one BLAS thread each (:mod:`rigkit.core.parallel`);
+    on the hand (20 bones) and this 2-core machine that took the stage from
+    15.5 s to 8.8 s. ``workers=None`` uses every available CPU once the
+    problem has :data:`PARALLEL_MIN_FREE` free variables.
+    """
+    from rigkit.core.parallel import available_cpus, process_map
+
+    if workers is None:
+        workers = available_cpus() if Fr.shape[0] >= PARALLEL_MIN_FREE else 1
+    return dict(zip(todo, process_map(_bound_bone, (red, Fr, X0, opts), todo, workers)))
+
+
 def bbw_solve(
     TV: np.ndarray,
     TT: np.ndarray,
@@ -383,6 +427,7 @@ def bbw_solve(
     bc: np.ndarray,
     *,
     tol: float = 1e-7,
+    xtol: float = 1e-5,
     max_iter: int = 400,
     workers: int | None = None,
     progress=None,
@@ -401,10 +446,14 @@ def bbw_solve(
         multipliers. With the default 1e-7 the weights agreed with
         ``igl.bbw`` to within 4e-4 on the shared rigs; 1e-6 was measured to
         drift to 3e-2 on cheburashka.
+    xtol : float
+        Also stop a bone once two consecutive steps moved its weights by
+        less than this (see :func:`_box_qp_active_set`); 0 disables.
     max_iter : int
         Active-set iterations per weight function.
     workers : int, optional
-        Threads solving bones concurrently (default: one per CPU core).
+        Processes solving bones concurrently (default: one per CPU this
+        process may use; 1 solves in this process).
 
     Returns
     -------
@@ -430,27 +479,13 @@ def bbw_solve(
     W = np.zeros((N, m))
     W[b] = bc
 
-    def one(j):
-        x0 = X0[:, j]
-        if (x0 >= 0).all() and (x0 <= 1).all():
-            return x0, 0, True
-        return _box_qp_active_set(red, Fr[:, j], x0, tol=tol, max_iter=max_iter)
-
-    # Bones are independent QPs; CHOLMOD and numpy release the GIL, so a
-    # thread per core overlaps them (libigl's bbw also runs bones in parallel).
-    if workers is None:
-        workers = min(m, os.cpu_count() or 1)
-    if workers > 1 and m > 1:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(max_workers=workers) as ex:
-            out = list(ex.map(one, range(m)))
-    else:
-        out = [one(j) for j in range(m)]
-    for j, (x, _, _) in enumerate(out):
+    todo = [j for j in range(m) if not ((X0[:, j] >= 0).all() and (X0[:, j] <= 1).all())]
+    out = {j: (X0[:, j], 0, True) for j in range(m) if j not in todo}
+    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers))
+    for j, (x, _, _) in out.items():
         W[free, j] = x
-    iters = [int(o[1]) for o in out]
-    ok = [bool(o[2]) for o in out]
+    iters = [int(out[j][1]) for j in range(m)]
+    ok = [bool(out[j][2]) for j in range(m)]
     timings = st.finish()
     return W, {"iterations": iters, "converged": all(ok), **timings}
 

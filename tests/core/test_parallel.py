@@ -1,0 +1,55 @@
+"""Worker processes: results in order, errors re-raised, dead workers reported, one thread each."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from rigkit.core.parallel import WorkerError, process_map
+
+
+def _scaled_norm(shared, k):
+    return float(np.linalg.norm(shared * k)), os.getpid()
+
+
+def _fails_on_three(shared, k):
+    if k == 3:
+        raise ValueError(f"item {k} is bad")
+    return k
+
+
+def _dies(shared, k):
+    os._exit(3)
+
+
+def _threads(shared, k):
+    return os.environ.get("OMP_NUM_THREADS"), os.environ.get("OPENBLAS_NUM_THREADS")
+
+
+def test_results_come_back_in_order_from_several_processes():
+    shared = np.arange(1000.0)
+    out = process_map(_scaled_norm, shared, range(8), workers=2)
+    assert [v for v, _ in out] == [float(np.linalg.norm(shared * k)) for k in range(8)]
+    pids = {p for _, p in out}
+    assert os.getpid() not in pids and len(pids) == 2
+
+
+def test_one_worker_runs_in_this_process():
+    out = process_map(_scaled_norm, np.ones(3), [1, 2], workers=1)
+    assert {p for _, p in out} == {os.getpid()}
+
+
+def test_an_exception_in_a_worker_is_raised_here():
+    with pytest.raises(ValueError, match="item 3 is bad"):
+        process_map(_fails_on_three, None, range(6), workers=2)
+
+
+def test_a_dead_worker_is_reported():
+    with pytest.raises(WorkerError, match="died"):
+        process_map(_dies, None, range(4), workers=2)
+
+
+def test_workers_run_one_blas_thread_each():
+    assert process_map(_threads, None, range(2), workers=2) == [("1", "1")] * 2
