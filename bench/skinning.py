@@ -2,7 +2,7 @@
 
 Usage::
 
-    .venv/bin/python bench/skinning.py [--quick] [--data DIR] [--armadillo-bbw]
+    .venv/bin/python bench/skinning.py [--quick] [--data DIR] [--skip-armadillo-bbw] [--armadillo-igl]
 
 For each rig it prints vertices, bones, the time of ``heat`` (and of the naive
 heat baseline: one ``scipy.sparse.linalg.spsolve`` per bone, no factor
@@ -11,9 +11,10 @@ libigl's ``igl.bbw`` called as-is on the same tet mesh and boundary
 conditions: its time, our speed-up, the largest weight difference and both
 partition-of-unity errors. The last output is a markdown table for the README.
 
-``--quick`` runs the hand and the arm only. BBW on the full armadillo (about
-50k tet vertices) is skipped unless ``--armadillo-bbw`` is given; libigl's
-bbw is never run on it (the design notes measured 340 s at 56k).
+``--quick`` runs the hand and the arm only. BBW on the full armadillo (60k
+tet vertices, about 3 minutes) can be skipped with ``--skip-armadillo-bbw``.
+libigl's bbw runs on it only with ``--armadillo-igl``: it took 31 s on the
+arm's 11.7k tet vertices here, so expect half an hour or more.
 """
 
 from __future__ import annotations
@@ -69,7 +70,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="hand and arm only")
     ap.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
-    ap.add_argument("--armadillo-bbw", action="store_true", help="also run our BBW on the full armadillo")
+    ap.add_argument("--skip-armadillo-bbw", action="store_true", help="skip BBW on the full armadillo (about 3 minutes)")
+    ap.add_argument("--armadillo-igl", action="store_true", help="also run libigl's bbw on the full armadillo (half an hour or more)")
     ap.add_argument("--no-igl", action="store_true", help="skip libigl's bbw (the slow baseline)")
     args = ap.parse_args(argv)
     import igl
@@ -93,7 +95,7 @@ def main(argv=None):
             row["heat_agree"] = float((np.argmax(R, 1) == np.argmax(rh.W, 1)).mean())
         print(f"[{name}] heat {row['heat']:.3f}s (naive {row['heat_naive']:.3f}s)", flush=True)
         # -------------------------------------------------------------- bbw
-        if name == "armadillo" and not args.armadillo_bbw:
+        if name == "armadillo" and args.skip_armadillo_bbw:
             rows.append(row)
             continue
         t0 = time.perf_counter()
@@ -111,7 +113,7 @@ def main(argv=None):
         if ref:
             row["bbw_agree"] = float((np.argmax(R, 1) == np.argmax(Ws, 1)).mean())
         print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s", flush=True)
-        if not args.no_igl and name != "armadillo":
+        if not args.no_igl and (name != "armadillo" or args.armadillo_igl):
             t0 = time.perf_counter()
             Wi = np.asarray(igl.bbw(TV, TT, b, bc))
             row["igl"] = time.perf_counter() - t0

@@ -14,9 +14,9 @@ The pipeline of the rig-guided field thesis:
 Step 4 is our own solver (:func:`bbw_solve`): one Cholesky factorisation of
 the free block gives the unconstrained biharmonic weights of all bones at
 once; the bounds are then enforced per bone by a primal-dual active-set
-method started from that solution, whose systems are factorised with CHOLMOD.
-It agrees with ``igl.bbw`` to solver tolerance (below 1e-3) and is faster (see
-``bench/skinning.py``).
+method started from that solution, whose systems are factorised with CHOLMOD,
+the bones spread over worker processes. It agrees with ``igl.bbw`` to within
+4e-4 on the shared rigs and is 4.7-9.9x faster (see ``bench/skinning.py``).
 """
 
 from __future__ import annotations
@@ -331,8 +331,8 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     the clipped iterate by less than ``xtol`` (max norm). The last steps of
     the method only trade sign flips of multipliers of order 1e-6 along the
     contact boundary; on the shared rigs (hand, arm, elephant, cheburashka,
-    all bones) ``xtol=1e-5`` cut 16-34 % of the steps and the result stayed
-    within 6e-5 of the fully converged one. A bare multiplier tolerance is
+    all bones) ``xtol=1e-5`` cut 10-34 % of the steps and the result stayed
+    within 4e-5 of the fully converged one. A bare multiplier tolerance is
     not a safe stop instead: Q is ill-conditioned, and on cheburashka a
     diagonal-scaled multiplier of 8e-5 still hid a weight change of 0.8.
 
@@ -453,7 +453,8 @@ def bbw_solve(
         Active-set iterations per weight function.
     workers : int, optional
         Processes solving bones concurrently (default: one per CPU this
-        process may use; 1 solves in this process).
+        process may use, once there are ``PARALLEL_MIN_FREE`` free
+        variables; 1 solves in this process).
 
     Returns
     -------
