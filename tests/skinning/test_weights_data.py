@@ -78,13 +78,15 @@ def test_heat_every_bone_dominates_somewhere(data_dir, name):
 
 
 def test_heat_elephant_spine_is_not_dominant_anywhere(data_dir):
-    """A property of bone heat, recorded so a change shows: the elephant's
-    pelvis/spine bones sit deep in a wide torso where leg and arm bones are
-    about as near, so diffusion from their few attached vertices never wins."""
+    """A property of bone heat, recorded so a change shows: few vertices have
+    the elephant's spine, clavicle or short forearm bones as their nearest
+    bone, and those lie 6-8 edge lengths away, so the heat source c/d^2 at
+    them is weak against diffusion and those bones never win (measured: 8 of
+    24 bones, all with weights below 0.3)."""
     _, _, r = heat(data_dir, "elephant")
     nd = nondominant(r.W)
-    assert {0, 1, 2, 3} <= set(nd)
-    assert len(nd) < r.W.shape[1] // 2
+    assert set(nd) == {0, 1, 2, 3, 6, 8, 10, 12}
+    assert r.W[:, nd].max() < 0.3
 
 
 def test_heat_elephant_warns_about_outside_joints(data_dir):
