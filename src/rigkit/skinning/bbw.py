@@ -310,7 +310,7 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, loose=None, xtol=0.0):
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, xtol=0.0):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
@@ -320,13 +320,6 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     is violated by more than ``tol`` and no multiplier (scaled by the
     diagonal of ``Q``) has the wrong sign by more than ``tol``.
 
-    ``loose`` optionally runs a first phase at that looser tolerance. It
-    was the default once; measured on the hand (20 bones) it costs steps
-    instead of saving them (217 vs 149 steps on five bones, same result to
-    3e-6): the loose phase leaves a too-large contact set, which the tight
-    phase can only shrink by the two-ring band where multipliers are
-    non-zero per step, whereas bound violations are fixed globally.
-
     ``xtol`` (if positive) also stops once two consecutive steps each moved
     the clipped iterate by less than ``xtol`` (max norm). The last steps of
     the method only trade sign flips of multipliers of order 1e-6 along the
@@ -335,6 +328,12 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     within 4e-5 of the fully converged one. A bare multiplier tolerance is
     not a safe stop instead: Q is ill-conditioned, and on cheburashka a
     diagonal-scaled multiplier of 8e-5 still hid a weight change of 0.8.
+
+    Measured and rejected: a first phase at a looser tolerance (more steps:
+    its too-large contact set can only shrink by the two-ring band where
+    multipliers are non-zero per step, whereas bound violations are fixed
+    globally), and releasing the neighbours of released variables too (it
+    cycles).
 
     Returns
     -------
@@ -346,51 +345,43 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     dg = Q.diagonal()
     Alo, Ahi = x0 < lo, x0 > hi
     x = x0
-    total = 0
-    converged = False
-    phases = (tol,) if loose is None or loose <= tol else (loose, tol)
-    for phase_tol in phases:
-        converged = False
-        seen: set = set()
-        prev, still = None, 0
-        while total < max_iter:
-            total += 1
-            fixed = Alo | Ahi
-            I = np.flatnonzero(~fixed)
-            x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
-            if I.size:
-                x[I] = red.factor(I)(f[I] - (Q @ x)[I])
-            g = (Q @ x - f) / dg
-            add_lo = ~fixed & (x < lo - phase_tol)
-            add_hi = ~fixed & (x > hi + phase_tol)
-            rel_lo = Alo & (g < -phase_tol)
-            rel_hi = Ahi & (g > phase_tol)
-            if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
-                converged = True
-                break
-            if xtol > 0:
-                xc = np.clip(x, lo, hi)
-                still = still + 1 if prev is not None and np.abs(xc - prev).max() < xtol else 0
-                prev = xc
-                if still >= 2:
-                    converged = True
-                    break
-            key = hash((Alo.tobytes(), Ahi.tobytes()))
-            if key in seen:
-                # Cycling (Q is not an M-matrix): take a more cautious step,
-                # fixing violators but releasing only the worst multipliers.
-                rel = rel_lo | rel_hi
-                if add_lo.any() or add_hi.any():
-                    rel_lo[:] = rel_hi[:] = False
-                else:
-                    worst = np.abs(np.where(rel, g, 0.0))
-                    cut = np.quantile(worst[rel], 0.9)
-                    rel_lo &= worst >= cut
-                    rel_hi &= worst >= cut
-            seen.add(key)
-            Alo = (Alo & ~rel_lo) | add_lo
-            Ahi = (Ahi & ~rel_hi) | add_hi
-    return np.clip(x, lo, hi), total, converged
+    seen: set = set()
+    prev, still = None, 0
+    for total in range(1, max_iter + 1):
+        fixed = Alo | Ahi
+        I = np.flatnonzero(~fixed)
+        x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
+        if I.size:
+            x[I] = red.factor(I)(f[I] - (Q @ x)[I])
+        g = (Q @ x - f) / dg
+        add_lo = ~fixed & (x < lo - tol)
+        add_hi = ~fixed & (x > hi + tol)
+        rel_lo = Alo & (g < -tol)
+        rel_hi = Ahi & (g > tol)
+        if not (add_lo.any() or add_hi.any() or rel_lo.any() or rel_hi.any()):
+            return np.clip(x, lo, hi), total, True
+        if xtol > 0:
+            xc = np.clip(x, lo, hi)
+            still = still + 1 if prev is not None and np.abs(xc - prev).max() < xtol else 0
+            prev = xc
+            if still >= 2:
+                return xc, total, True
+        key = hash((Alo.tobytes(), Ahi.tobytes()))
+        if key in seen:
+            # Cycling (Q is not an M-matrix): take a more cautious step,
+            # fixing violators but releasing only the worst multipliers.
+            rel = rel_lo | rel_hi
+            if add_lo.any() or add_hi.any():
+                rel_lo[:] = rel_hi[:] = False
+            else:
+                worst = np.abs(np.where(rel, g, 0.0))
+                cut = np.quantile(worst[rel], 0.9)
+                rel_lo &= worst >= cut
+                rel_hi &= worst >= cut
+        seen.add(key)
+        Alo = (Alo & ~rel_lo) | add_lo
+        Ahi = (Ahi & ~rel_hi) | add_hi
+    return np.clip(x, lo, hi), max_iter, False
 
 
 #: Free variables from which the bounds stage goes to worker processes by default
