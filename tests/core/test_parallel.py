@@ -53,3 +53,15 @@ def test_a_dead_worker_is_reported():
 
 def test_workers_run_one_blas_thread_each():
     assert process_map(_threads, None, range(2), workers=2) == [("1", "1")] * 2
+
+
+def test_progress_hears_every_finished_item():
+    heard = []
+    process_map(_scaled_norm, np.ones(3), range(5), workers=2, on_done=lambda k, n: heard.append((k, n)))
+    assert heard == [(k, 5) for k in range(1, 6)]
+
+
+def test_without_a_usable_interpreter_the_work_is_done_here(monkeypatch):
+    monkeypatch.setattr("sys.executable", "/nonexistent/python")
+    out = process_map(_scaled_norm, np.ones(2), [1, 2], workers=2)
+    assert {p for _, p in out} == {os.getpid()}

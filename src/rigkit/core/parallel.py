@@ -55,7 +55,7 @@ class WorkerError(RuntimeError):
     """A worker process died (e.g. killed for memory) before finishing its task."""
 
 
-def process_map(fn, shared, items, workers: int | None = None) -> list:
+def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> list:
     """``[fn(shared, item) for item in items]``, computed in worker processes.
 
     Parameters
@@ -67,6 +67,8 @@ def process_map(fn, shared, items, workers: int | None = None) -> list:
     workers : int, optional
         Number of processes (default: the available CPUs, at most one per
         item). With one worker, or one item, everything runs in this process.
+    on_done : callable(done, total), optional
+        Called here after each finished item (for progress displays).
 
     Raises
     ------
@@ -77,16 +79,34 @@ def process_map(fn, shared, items, workers: int | None = None) -> list:
     """
     items = list(items)
     workers = min(available_cpus() if workers is None else int(workers), len(items))
+    done = [0]
+    lock = threading.Lock()
+
+    def finished():
+        with lock:
+            done[0] += 1
+            if on_done is not None:
+                on_done(done[0], len(items))
+
     if workers <= 1:
-        return [fn(shared, it) for it in items]
+        out = []
+        for it in items:
+            out.append(fn(shared, it))
+            finished()
+        return out
     env = {**os.environ, **_SINGLE_THREAD}
     # The worker must find rigkit (and fn's module) the way this process does.
     src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
-    procs = [
-        subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env)
-        for _ in range(workers)
-    ]
+    procs = []
+    try:
+        for _ in range(workers):
+            procs.append(subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env))
+    except (OSError, ValueError):  # no usable interpreter (e.g. embedded Python): work here
+        for p in procs:
+            p.kill()
+            p.wait()
+        return process_map(fn, shared, items, 1, on_done)
     todo: queue.Queue = queue.Queue()
     for k in range(len(items)):
         todo.put(k)
@@ -108,6 +128,7 @@ def process_map(fn, shared, items, workers: int | None = None) -> list:
                     errors.append(value)
                     break
                 results[k] = value
+                finished()
         except (OSError, EOFError):
             try:
                 status = p.wait(timeout=5)

@@ -394,7 +394,7 @@ def _bound_bone(shared, j):
     return _box_qp_active_set(red, Fr[:, j], X0[:, j], **opts)
 
 
-def _solve_bounds(red, Fr, X0, todo, opts, workers):
+def _solve_bounds(red, Fr, X0, todo, opts, workers, progress=None):
     """``{bone: (x, iterations, converged)}`` for the bones in ``todo``.
 
     Bones are independent QPs. Threads would not overlap them (scikit-sparse
@@ -402,13 +402,18 @@ def _solve_bounds(red, Fr, X0, todo, opts, workers):
     to worker processes with one BLAS thread each (:mod:`rigkit.core.parallel`);
     on the hand (20 bones) and this 2-core machine that took the stage from
     15.5 s to 8.8 s. ``workers=None`` uses every available CPU once the
-    problem has :data:`PARALLEL_MIN_FREE` free variables.
+    problem has :data:`PARALLEL_MIN_FREE` free variables. ``progress(str)``
+    hears "bounds k/n bones" as bones finish.
     """
     from rigkit.core.parallel import available_cpus, process_map
 
     if workers is None:
         workers = available_cpus() if Fr.shape[0] >= PARALLEL_MIN_FREE else 1
-    return dict(zip(todo, process_map(_bound_bone, (red, Fr, X0, opts), todo, workers)))
+    def on_done(k, n):
+        if progress is not None:
+            progress(f"bounds {k}/{n} bones")
+
+    return dict(zip(todo, process_map(_bound_bone, (red, Fr, X0, opts), todo, workers, on_done)))
 
 
 def bbw_solve(
@@ -473,7 +478,7 @@ def bbw_solve(
 
     todo = [j for j in range(m) if not ((X0[:, j] >= 0).all() and (X0[:, j] <= 1).all())]
     out = {j: (X0[:, j], 0, True) for j in range(m) if j not in todo}
-    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers))
+    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers, progress))
     for j, (x, _, _) in out.items():
         W[free, j] = x
     iters = [int(out[j][1]) for j in range(m)]
