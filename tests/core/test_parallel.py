@@ -65,3 +65,40 @@ def test_without_a_usable_interpreter_the_work_is_done_here(monkeypatch):
     monkeypatch.setattr("sys.executable", "/nonexistent/python")
     out = process_map(_scaled_norm, np.ones(2), [1, 2], workers=2)
     assert {p for _, p in out} == {os.getpid()}
+
+
+def _sleep(shared, k):
+    import time
+
+    time.sleep(shared)
+    return k
+
+
+def test_ctrl_c_stops_the_workers_at_once(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    script = tmp_path / "run.py"
+    script.write_text(
+        "import sys\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        "from test_parallel import _sleep\n"
+        "from rigkit.core.parallel import process_map\n"
+        "print('started', flush=True)\n"
+        "try:\n"
+        "    process_map(_sleep, 60, range(4), workers=2)\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted', flush=True)\n"
+    )
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(1.5)  # workers are up and sleeping
+    t = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=30)
+    assert time.perf_counter() - t < 10
+    assert "interrupted" in out
+    assert "Traceback" not in err  # the workers ignore Ctrl-C and are killed quietly

@@ -137,13 +137,17 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
             errors.append(WorkerError(f"a worker process died (exit status {status}); out of memory?"))
 
     threads = [threading.Thread(target=feed, args=(p,), daemon=True) for p in procs]
+    finished_normally = False
     try:
         for t in threads:
             t.start()
         for t in threads:
             t.join()
+        finished_normally = True
     finally:
         for p in procs:
+            if not finished_normally:  # e.g. Ctrl-C here: stop the workers now
+                p.kill()
             try:
                 p.stdin.close()
             except OSError:
@@ -160,6 +164,9 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
 
 
 def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     inp, out = sys.stdin.buffer, sys.stdout.buffer
     sys.stdout = sys.stderr  # stray prints must not corrupt the result pipe
     try:
