@@ -102,3 +102,17 @@ def test_ctrl_c_stops_the_workers_at_once(tmp_path):
     assert time.perf_counter() - t < 10
     assert "interrupted" in out
     assert "Traceback" not in err  # the workers ignore Ctrl-C and are killed quietly
+
+
+def _chatty(shared, k):
+    import ctypes
+
+    print("python print", k)
+    libc = ctypes.CDLL(None)
+    libc.puts(b"C-level puts")
+    libc.fflush(None)  # now, not at exit
+    return k * 2
+
+
+def test_prints_in_a_worker_do_not_corrupt_the_results():
+    assert process_map(_chatty, None, range(4), workers=2) == [0, 2, 4, 6]

@@ -33,8 +33,10 @@ def available_cpus() -> int:
     return os.cpu_count() or 1
 
 
-def _send(stream, obj) -> None:
-    data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+def _send(stream, obj, data: bytes | None = None) -> None:
+    """Write one length-prefixed pickle (``data``: ``obj`` already pickled)."""
+    if data is None:
+        data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
     stream.write(len(data).to_bytes(8, "little"))
     stream.write(data)
     stream.flush()
@@ -45,6 +47,8 @@ def _recv(stream):
     if len(head) < 8:
         raise EOFError("worker pipe closed")
     n = int.from_bytes(head, "little")
+    if n > 1 << 40:  # not a length we wrote: something else wrote to the pipe
+        raise EOFError("corrupt worker pipe")
     data = stream.read(n)
     if len(data) < n:
         raise EOFError("worker pipe closed")
@@ -107,6 +111,7 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
             p.kill()
             p.wait()
         return process_map(fn, shared, items, 1, on_done)
+    payload = pickle.dumps((fn, shared), protocol=pickle.HIGHEST_PROTOCOL)  # once for all workers
     todo: queue.Queue = queue.Queue()
     for k in range(len(items)):
         todo.put(k)
@@ -116,7 +121,7 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
     def feed(p):
         try:
             _send(p.stdin, sys.path)
-            _send(p.stdin, (fn, shared))
+            _send(p.stdin, None, payload)
             while not errors:
                 try:
                     k = todo.get_nowait()
@@ -167,8 +172,14 @@ def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    inp, out = sys.stdin.buffer, sys.stdout.buffer
-    sys.stdout = sys.stderr  # stray prints must not corrupt the result pipe
+    # Results go to a private copy of the pipe; file descriptor 1 and
+    # sys.stdout then point at stderr, so stray prints (Python's or a C
+    # library's) cannot corrupt the results.
+    inp = sys.stdin.buffer
+    sys.stdout.flush()
+    out = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
     try:
         sys.path[:] = _recv(inp)  # before unpickling fn, whose module may live anywhere
         fn, shared = _recv(inp)
