@@ -85,3 +85,10 @@ def test_pose_with_wrong_shape(tmp_path):
                            "--method", "heat", "--pose", tmp_path / "p.dmat")
     assert code == 2 and "expected 4 x 19 bones" in err
     assert not (tmp_path / "o.glb").exists()
+
+
+def test_workers_below_one_is_refused(tmp_path):
+    code, _, err = run_cli("skin", EXAMPLES / "creature.obj", EXAMPLES / "creature.tgf", "-o", tmp_path / "o.glb",
+                           "--workers", "0")
+    assert code == 2 and "--workers must be at least 1" in err
+    assert not (tmp_path / "o.glb").exists()

@@ -27,6 +27,8 @@ def register(sub):
     p.add_argument("--png", metavar="FIG.png", help="figure: mesh coloured by dominant bone, skeleton over it")
     p.add_argument("--bone", type=int, help="in the figure, show this bone's weight instead")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="BBW: worker processes for the bones (default: one per available core; 1: none)")
     p.set_defaults(func=run)
 
 
@@ -53,7 +55,10 @@ def run(args) -> int:
             if args.bone is not None and not 0 <= args.bone < skel.n_bones:
                 raise InputError(f"bone {args.bone} out of range 0..{skel.n_bones - 1}", "--bone")
         with prog.stage("weights"):
-            res = compute_weights(mesh, skel, method=args.method, progress=prog.bar.set_postfix_str)
+            if args.workers is not None and args.workers < 1:
+                raise InputError(f"--workers must be at least 1, got {args.workers}", "--workers")
+            extra = {"workers": args.workers} if args.method == "bbw" and args.workers is not None else {}
+            res = compute_weights(mesh, skel, method=args.method, progress=prog.bar.set_postfix_str, **extra)
         rig = Rig(mesh, skel, res.W)
         with prog.stage("export"):
             write_glb(args.output, mesh, skeleton=skel, W=rig.W)

@@ -499,6 +499,7 @@ def bbw_weights(
     tet_quality: float | None = TET_QUALITY,
     tol: float = 1e-7,
     max_iter: int = 400,
+    workers: int | None = None,
     progress=None,
 ) -> SkinningResult:
     """Bounded biharmonic skinning weights of a closed surface.
@@ -514,8 +515,9 @@ def bbw_weights(
         length, at least 4).
     tet_quality : float or None
         TetGen radius-edge bound (default 2.0); None disables refinement.
-    tol, max_iter :
-        Active-set tolerance and iteration cap per bone (see :func:`bbw_solve`).
+    tol, max_iter, workers :
+        Active-set tolerance, iteration cap per bone, and worker processes
+        (see :func:`bbw_solve`).
     progress : callable(str), optional
         Called with each stage name.
 
@@ -539,7 +541,7 @@ def bbw_weights(
         mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
     )
     st.stop()
-    W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, progress=progress)
+    W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, workers=workers, progress=progress)
     n = mesh.n_vertices
     D, _ = point_segment_distances(mesh.V, skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]])
     Ws, _ = normalize_rows(W[:n], np.argmin(D, axis=1))
