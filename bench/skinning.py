@@ -13,8 +13,8 @@ partition-of-unity errors. The last output is a markdown table for the README.
 
 ``--quick`` runs the hand and the arm only. BBW on the full armadillo (60k
 tet vertices, about 3 minutes) can be skipped with ``--skip-armadillo-bbw``.
-libigl's bbw runs on it only with ``--armadillo-igl``: it took 31 s on the
-arm's 11.7k tet vertices here, so expect half an hour or more.
+libigl's bbw runs on it only with ``--armadillo-igl``: it took 1470 s here
+(our solver 208 s in the same run).
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="hand and arm only")
     ap.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     ap.add_argument("--skip-armadillo-bbw", action="store_true", help="skip BBW on the full armadillo (about 3 minutes)")
-    ap.add_argument("--armadillo-igl", action="store_true", help="also run libigl's bbw on the full armadillo (half an hour or more)")
+    ap.add_argument("--armadillo-igl", action="store_true", help="also run libigl's bbw on the full armadillo (about 25 minutes)")
     ap.add_argument("--no-igl", action="store_true", help="skip libigl's bbw (the slow baseline)")
     args = ap.parse_args(argv)
     import igl
