@@ -16,7 +16,7 @@ the free block gives the unconstrained biharmonic weights of all bones at
 once; the bounds are then enforced per bone by a primal-dual active-set
 method started from that solution, whose systems are factorised with CHOLMOD,
 the bones spread over worker processes. It agrees with ``igl.bbw`` to within
-4e-4 on the shared rigs and is 4.7-9.9x faster (see ``bench/skinning.py``).
+4e-4 on the shared rigs and is 4-14x faster (see ``bench/skinning.py``).
 """
 
 from __future__ import annotations
