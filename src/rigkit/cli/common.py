@@ -26,6 +26,16 @@ def add_parser(sub, name: str, help: str, example: str) -> argparse.ArgumentPars
     return p
 
 
+def check_output_folder(path) -> None:
+    """Refuse an output folder path that names an existing file."""
+    from pathlib import Path
+
+    from rigkit.core.errors import InputError
+
+    if Path(path).exists() and not Path(path).is_dir():
+        raise InputError("output exists and is not a folder", path)
+
+
 class Progress:
     """Stage-by-stage progress on stderr (a tqdm bar over the stages)."""
 

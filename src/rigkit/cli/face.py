@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from rigkit.cli.common import Progress, add_parser, write_json
+from rigkit.cli.common import Progress, add_parser, check_output_folder, write_json
 
 FORMATS = """\
 file formats:
@@ -65,8 +65,7 @@ def run(args) -> int:
     from rigkit.io import write_mesh
 
     out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise InputError("output exists and is not a folder", out)
+    check_output_folder(out)
     prog = Progress(["read", "rig", "write"], args.quiet, desc="face")
     try:
         with prog.stage("read"):

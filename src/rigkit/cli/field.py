@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rigkit.cli.common import Progress, add_parser, write_json
+from rigkit.cli.common import Progress, add_parser, check_output_folder, write_json
 
 
 def register(sub):
@@ -40,8 +40,7 @@ def run(args) -> int:
     from rigkit.io import read_dmat, read_mesh, read_tgf
 
     out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise InputError("output exists and is not a folder", args.output)
+    check_output_folder(out)
     if args.preset and args.settings:
         raise InputError("give either --preset or --settings, not both", "--settings")
     prog = Progress(["read", "weights and field"] + (["figures and output"]), args.quiet, desc="field")

@@ -409,10 +409,7 @@ def _solve_bounds(red, Fr, X0, todo, opts, workers, progress=None):
 
     if workers is None:
         workers = available_cpus() if Fr.shape[0] >= PARALLEL_MIN_FREE else 1
-    def on_done(k, n):
-        if progress is not None:
-            progress(f"bounds {k}/{n} bones")
-
+    on_done = None if progress is None else (lambda k, n: progress(f"bounds {k}/{n} bones"))
     return dict(zip(todo, process_map(_bound_bone, (red, Fr, X0, opts), todo, workers, on_done)))
 
 
@@ -476,12 +473,12 @@ def bbw_solve(
     W = np.zeros((N, m))
     W[b] = bc
 
-    todo = [j for j in range(m) if not ((X0[:, j] >= 0).all() and (X0[:, j] <= 1).all())]
-    # Longest first, so that no worker is left with a big bone at the end: a
-    # bone's time follows the support of its unconstrained weights
+    inside = ((X0 >= 0) & (X0 <= 1)).all(axis=0)  # bones already within the bounds
+    # The rest longest first, so that no worker is left with a big bone at the
+    # end: a bone's time follows the support of its unconstrained weights
     # (correlation 0.89 on the hand).
-    todo.sort(key=lambda j: -int((X0[:, j] > 1e-3).sum()))
-    out = {j: (X0[:, j], 0, True) for j in range(m) if j not in todo}
+    todo = sorted(np.flatnonzero(~inside).tolist(), key=lambda j: -int((X0[:, j] > 1e-3).sum()))
+    out = {j: (X0[:, j], 0, True) for j in np.flatnonzero(inside).tolist()}
     out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers, progress))
     for j, (x, _, _) in out.items():
         W[free, j] = x
