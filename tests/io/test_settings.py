@@ -9,7 +9,9 @@ from pathlib import Path
 import pytest
 
 from rigkit.core import InputError
-from rigkit.io.settings import apply_overrides, load_settings, settings_from_dict
+from rigkit.core.params import Params as ParamsBase
+from rigkit.core.params import ParamError, from_mapping
+from rigkit.io.settings import load_params, load_settings
 
 
 @dataclass(frozen=True)
@@ -111,17 +113,46 @@ def test_dataclass_validation_error_becomes_input_error(tmp_path):
         load_settings(p, Checked)
 
 
-def test_apply_overrides_ignores_none_and_copies():
-    base = Params()
-    out = apply_overrides(base, lambda_align=None, iterations=4, method=None)
+@dataclass(frozen=True)
+class Validated(ParamsBase):
+    lambda_align: float = 0.65
+    iterations: int = 10
+    method: str = "heat"
+
+    def validate(self):
+        if self.iterations < 0:
+            raise ParamError("iterations", f"must be >= 0, got {self.iterations}")
+
+
+def test_replace_ignores_none_and_copies():
+    base = Validated()
+    out = base.replace(lambda_align=None, iterations=4, method=None)
     assert out == dataclasses.replace(base, iterations=4)
-    assert base == Params()  # unchanged
-    assert apply_overrides(base) is base
-    assert apply_overrides(base, lambda_align=2).lambda_align == 2.0
-    with pytest.raises(InputError, match="valid keys"):
-        apply_overrides(base, lambda_algin=0.1)
-    with pytest.raises(InputError, match="iterations"):
-        apply_overrides(base, iterations="many")
+    assert base == Validated()  # unchanged
+    assert base.replace() is base
+    assert base.replace(lambda_align=2).lambda_align == 2.0
+    assert isinstance(base.replace(lambda_align=2).lambda_align, float)
+    with pytest.raises(ParamError, match="valid keys") as err:
+        base.replace(lambda_algin=0.1)
+    assert err.value.param == "lambda_algin"
+    with pytest.raises(ParamError, match="iterations") as err:
+        base.replace(iterations="many")
+    assert err.value.param == "iterations"
+    with pytest.raises(ParamError, match="must be >= 0") as err:
+        base.replace(iterations=-1)
+
+
+def test_load_params_file_then_flags(tmp_path):
+    p = tmp_path / "s.toml"
+    p.write_text("iterations = 3\nlambda_align = 0.5\n")
+    got = load_params(Validated, p, iterations=7, method=None)
+    assert got == Validated(lambda_align=0.5, iterations=7)
+    assert load_params(Validated) == Validated()
+    assert load_params(Validated, base=Validated(method="bbw")).method == "bbw"
+    p.write_text("iterations = -2\n")
+    with pytest.raises(ParamError, match="s.toml") as err:
+        load_params(Validated, p)
+    assert err.value.param == "iterations"
 
 
 def test_settings_from_dict_path_field():
@@ -129,4 +160,4 @@ def test_settings_from_dict_path_field():
     class WithPath:
         out: Path = Path("x")
 
-    assert settings_from_dict({"out": "a/b.glb"}, WithPath).out == Path("a/b.glb")
+    assert from_mapping(WithPath, {"out": "a/b.glb"}).out == Path("a/b.glb")
