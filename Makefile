@@ -9,7 +9,7 @@ STAMP   := $(VENV)/.rigkit-installed
 NPMSTAMP := node_modules/.rigkit-installed
 SUDO    := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: demo test bench system clean
+.PHONY: demo test lint typecheck bench system clean
 
 system:
 	@missing=""; \
@@ -33,15 +33,27 @@ $(NPMSTAMP): package.json web/package.json web/package-lock.json | system
 	touch $(NPMSTAMP)
 
 # the web studio's front end, built from web/src into src/rigkit/web/static
+# (the shipped bundle, without the browser tests' hooks: they build their own)
 WEBSTAMP := src/rigkit/web/static/.built
-$(WEBSTAMP): $(NPMSTAMP) $(wildcard web/src/* web/scripts/*)
+$(WEBSTAMP): $(NPMSTAMP) $(wildcard web/src/*.* web/src/tools/*.js web/scripts/*)
 	cd web && npm run build
 	touch $(WEBSTAMP)
+
+# the front end's JavaScript type-checked (// @ts-check, JSDoc types; web/tsconfig.json)
+typecheck: $(NPMSTAMP)
+	cd web && npm run --silent typecheck
 
 demo: $(STAMP)
 	$(VENV)/bin/rigkit demo -o out/demo
 
-test: $(STAMP) $(WEBSTAMP)
+# the architecture's checkable rules (docs/architecture.md): layers and cycles,
+# unused names and arguments
+lint: $(STAMP)
+	$(VENV)/bin/ruff check src tests bench
+	$(VENV)/bin/vulture src tests bench vulture_whitelist.py --min-confidence 60
+	$(VENV)/bin/lint-imports --no-cache
+
+test: $(STAMP) $(WEBSTAMP) lint typecheck
 	$(VENV)/bin/python -m pytest
 
 bench: $(STAMP)

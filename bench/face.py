@@ -6,7 +6,7 @@ generic ones transferred onto it plus smooth actor-specific changes (30 % of
 each shape, where it moves, orthogonal to it), 24 fitting scans and 8
 held-back scans, moved rigidly (up to 10 degrees, 5 % of the head size) with
 Gaussian noise (1e-4 of the head size). Two scan set-ups
-(:func:`rigkit.face.synthetic.make_synthetic_actor`):
+(:func:`rigkit.datasets.face.make_synthetic_actor`):
 
 * **realistic** (``kind="expressions"``): a capture session, one expression
   unit per scan (a ``_L``/``_R`` pair or a single shape; sometimes one-sided;
@@ -19,7 +19,7 @@ Gaussian noise (1e-4 of the head size). Two scan set-ups
 
 Prints, per set-up, a markdown table of the relative blendshape error
 ``sqrt(sum ||B - B_true||^2 / sum ||B_true||^2)`` over the vertices some shape
-moves, in the actor's frame (:func:`rigkit.face.synthetic.blendshape_error`),
+moves, in the actor's frame (:func:`rigkit.face.metrics.blendshape_error`),
 over all shapes and over the shapes active in some fitting scan, each also as
 a ratio to the naive copy; and the RMS residual on the held-back scans
 (aligned and weighted against each rig). Then seconds per stage, the fit
@@ -40,7 +40,9 @@ import numpy as np
 
 from rigkit.face.pipeline import FaceParams, build_face_rig, default_anchors, fit_scans
 from rigkit.face.refine import prior_weights, refine_gradients
-from rigkit.face.synthetic import blendshape_error, load_ict, make_synthetic_actor, naive_copy
+from rigkit.datasets.face import make_synthetic_actor
+from rigkit.face.files import load_ict
+from rigkit.face.metrics import blendshape_error, naive_copy
 from rigkit.face.transfer import GradientOperator
 
 ROOT = Path(__file__).resolve().parents[1]

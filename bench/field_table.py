@@ -11,7 +11,7 @@ full), as time per 10k faces relative to the 5k mesh.
 
     .venv/bin/python bench/field_table.py [--weights heat|bbw] [--only NAME ...] [--repeat 3]
 
-Default weights: bone heat (``rigkit.skinning.weights.compute_weights(...,
+Default weights: bone heat (``rigkit.skinning.compute_weights(...,
 "heat")``); BBW needs a tet mesh and took minutes on the larger meshes here.
 Where a mesh ships its own weights they are not used, so every row has the same
 kind of weights. Field times are the best of ``--repeat`` runs (the machine is
@@ -79,7 +79,7 @@ def main(argv=None):
     sys.path.insert(0, str(ROOT / "src"))
     from rigkit.field import rig_field
     from rigkit.io import read_mesh, read_tgf
-    from rigkit.skinning.weights import compute_weights
+    from rigkit.skinning import compute_weights
 
     out = []
     for name, mpath, rpath, dec in rows():

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -24,8 +25,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from rigkit.sketch.model import RiggedModel, SketchParams  # noqa: E402
-from rigkit.skinning.deform import axis_angle_quat  # noqa: E402
+from rigkit.core.transforms import axis_angle_quat  # noqa: E402
+from rigkit.sketch import RiggedModel, SketchParams  # noqa: E402
 
 
 def resample(P, n):
@@ -114,8 +115,6 @@ def main(argv=None):
     print("|---:|---|---:|---:|---:|")
     for n, name, *_ in rows:
         print(f"| {n} | {name} | {CPU[(n, name, 'part')]:.0f} | {CPU[(n, name, 'cut')]:.0f} | {CPU[(n, name, 'merge')]:.0f} |")
-    import os
-
     print(f"\nload average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print("targets: new part < 150 ms at 300 points, cut or merge < 100 ms, pose update < 10 ms")
 

@@ -35,7 +35,7 @@ from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
 from rigkit.skinning.bbw import bbw_solve, tetrahedralize_with_bones  # noqa: E402
 from rigkit.skinning.heat import heat_weights, visible_nearest_bones  # noqa: E402
-from rigkit.skinning.weights import normalize_rows  # noqa: E402
+from rigkit.skinning.result import normalize_rows  # noqa: E402
 
 RIGS = [
     ("hand", "rigs/hand/hand.mesh", "rigs/hand/hand.tgf", None),

@@ -77,7 +77,7 @@ def build():
 def write_pose(bone_names):
     """A walking pose: one relative rotation per bone, libigl's pose DMAT layout."""
     from rigkit.io import write_dmat
-    from rigkit.skinning.deform import axis_angle_quat
+    from rigkit.core.transforms import axis_angle_quat
 
     angles = {  # bone: (axis, degrees)
         "neck": ((0, 0, 1), -20), "head": ((0, 0, 1), 25), "tail_base": ((0, 1, 0), 25),

@@ -5,8 +5,9 @@ import pytest
 
 from rigkit.cli.main import main
 from rigkit.core.mesh import Mesh
-from rigkit.face.synthetic import make_synthetic_actor, make_toy_generic
+from rigkit.datasets.face import make_synthetic_actor, make_toy_generic
 from rigkit.io import read_mesh, write_mesh
+from rigkit.io.gltf import read_glb
 
 
 @pytest.fixture()
@@ -66,10 +67,9 @@ def test_face_command_writes_the_rig(face_dirs, tmp_path):
     assert len(stats["fit_residual_rms"]) == stats["iterations_run"] + 1 <= 3
     assert stats["fit_residual_rms"][-1] < stats["fit_residual_rms"][0]
     assert stats["params"]["beta"] == 0.05
-    assert "pipeline.transfer" in stats["times_s"] and len(stats["scan_residual_rms"]) == 8
+    assert {"transfer", "align+weights", "refine gradients", "positions"} <= set(stats["times_s"])  # the library's
+    assert len(stats["scan_residual_rms"]) == 8
     assert (out / "debug" / "iter1" / "jawOpen.obj").is_file()
-    from rigkit.io.gltf import read_glb
-
     glb = read_glb(out / "rig.glb")
     assert list(glb.morph_names) == sorted(names) + ["smileBoth"]  # generic folder order (sorted files)
     assert np.allclose(glb.morph_deltas[sorted(names).index("jawOpen")], read_mesh(out / "jawOpen.obj").V - glb.V, atol=1e-4)
@@ -114,6 +114,12 @@ def test_bad_inputs(face_dirs, tmp_path, capsys):
     _expect_error(capsys, _args(d, out, "--settings", str(tmp_path / "s1.toml")), "s1.toml", "betta", "kappa")
     (tmp_path / "s2.json").write_text('{"iterations": "three"}')
     _expect_error(capsys, _args(d, out, "--settings", str(tmp_path / "s2.json")), "s2.json", "iterations", "beta")
+    # a bad value: from a flag, the flag is named; from a settings file, the file and the key
+    err = _expect_error(capsys, _args(d, out, "--iterations", "-1"), "rigkit face: error: --iterations: must be >= 0")
+    assert err.strip() == "rigkit face: error: --iterations: must be >= 0, got -1"
+    (tmp_path / "s3.toml").write_text("kappa = 0\n")
+    _expect_error(capsys, _args(d, out, "--settings", str(tmp_path / "s3.toml")),
+                  "s3.toml: setting 'kappa': must be > 0")
     # empty samples folder
     empty = tmp_path / "empty"
     empty.mkdir()

@@ -21,7 +21,7 @@ def run_cli(*argv):
 def test_skin_creature_end_to_end(tmp_path, gltf_validate):
     out = tmp_path / "c.glb"
     code = main([
-        "skin", str(EXAMPLES / "creature.obj"), str(EXAMPLES / "creature.tgf"), "-o", str(out), "--method", "heat",
+        "skin", str(EXAMPLES / "creature.obj"), str(EXAMPLES / "creature.tgf"), "-o", str(out), "--skinning", "heat",
         "--weights-out", str(tmp_path / "w.dmat"), "--pose", str(EXAMPLES / "creature-pose.dmat"),
         "--posed-out", str(tmp_path / "posed.obj"), "--png", str(tmp_path / "fig.png"),
         "--json", str(tmp_path / "s.json"), "--quiet",
@@ -75,14 +75,14 @@ def test_truncated_off_and_missing_joint(tmp_path):
 
 def test_open_mesh_to_bbw_names_boundary(tmp_path):
     code, _, err = run_cli("skin", DATA / "meshes/polyvector/lilium.obj", EXAMPLES / "creature.tgf",
-                           "-o", tmp_path / "o.glb", "--method", "bbw")
+                           "-o", tmp_path / "o.glb", "--method", "bbw")  # --method: the old name of --skinning
     assert code == 2 and "boundary" in err and "lilium.obj" in err
 
 
 def test_pose_with_wrong_shape(tmp_path):
     write_dmat(tmp_path / "p.dmat", np.ones((7, 1)))
     code, _, err = run_cli("skin", EXAMPLES / "creature.obj", EXAMPLES / "creature.tgf", "-o", tmp_path / "o.glb",
-                           "--method", "heat", "--pose", tmp_path / "p.dmat")
+                           "--skinning", "heat", "--pose", tmp_path / "p.dmat")
     assert code == 2 and "expected 4 x 19 bones" in err
     assert not (tmp_path / "o.glb").exists()
 

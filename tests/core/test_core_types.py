@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from rigkit.core import InputError, Mesh, Rig, Skeleton
-from rigkit.core.operators import cotmatrix, massmatrix, winding_number
+from rigkit.core.geometry import winding_number
+from rigkit.core.operators import cotmatrix, massmatrix
 from rigkit.core.solvers import SingularSystemError, factorize, solve_constrained
 from rigkit.io import read_mesh, read_tgf
 from tests.conftest import DATA
@@ -137,3 +138,18 @@ def test_solvers_factor_reuse_and_errors():
     # harmonic interpolation with two fixed vertices stays within the bounds
     X = solve_constrained(-L, None, np.array([0, 100]), np.array([[0.0], [1.0]]))
     assert X.min() >= -1e-12 and X.max() <= 1 + 1e-12
+
+
+def test_sample_bones_divides_each_bone_evenly():
+    C = np.array([[0.0, 0, 0], [3, 0, 0], [3, 4, 0], [9, 9, 9]])
+    sk = Skeleton(C, [[0, 1], [1, 2], [2, 0]])
+    P, bone = sk.sample_bones([3, 4, 1])
+    assert bone.tolist() == [0, 0, 1, 1, 1]  # k - 1 interior points per bone, none for one segment
+    A, B = C[sk.BE[bone, 0]], C[sk.BE[bone, 1]]
+    t = np.linalg.norm(P - A, axis=1) / np.linalg.norm(B - A, axis=1)
+    np.testing.assert_allclose(t, [1 / 3, 2 / 3, 0.25, 0.5, 0.75], atol=1e-15)
+    np.testing.assert_allclose(np.linalg.norm(P - A, axis=1) + np.linalg.norm(B - P, axis=1),
+                               np.linalg.norm(B - A, axis=1), atol=1e-12)  # on the segment
+    assert sk.sample_bones(2)[0].shape == (3, 3)  # one count for all bones
+    with pytest.raises(InputError, match="at least 1 segment"):
+        sk.sample_bones([2, 0, 2])

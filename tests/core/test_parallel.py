@@ -67,7 +67,8 @@ def test_without_a_usable_interpreter_the_work_is_done_here(monkeypatch):
     assert {p for _, p in out} == {os.getpid()}
 
 
-def _sleep(shared, k):
+def sleep_then_return(shared, k):
+    """Run by the script in the Ctrl-C test (in its worker processes)."""
     import time
 
     time.sleep(shared)
@@ -85,11 +86,11 @@ def test_ctrl_c_stops_the_workers_at_once(tmp_path):
     script.write_text(
         "import sys\n"
         f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
-        "from test_parallel import _sleep\n"
+        f"from test_parallel import {sleep_then_return.__name__}\n"
         "from rigkit.core.parallel import process_map\n"
         "print('started', flush=True)\n"
         "try:\n"
-        "    process_map(_sleep, 60, range(4), workers=2)\n"
+        "    process_map(sleep_then_return, 60, range(4), workers=2)\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted', flush=True)\n"
     )

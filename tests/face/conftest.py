@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from rigkit.face.synthetic import load_ict, make_toy_generic
+from rigkit.datasets.face import make_toy_generic
+from rigkit.face.files import load_ict
 
 
 @pytest.fixture(scope="session")

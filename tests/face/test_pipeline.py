@@ -3,8 +3,10 @@ import pytest
 
 from rigkit.core.errors import InputError
 from rigkit.face.combos import split_asymmetric, split_weights
-from rigkit.face.pipeline import FaceParams, build_face_rig
-from rigkit.face.synthetic import GenericModel, blendshape_error, make_synthetic_actor, naive_copy
+from rigkit.face.pipeline import FaceParams, build_face_rig, fit_scans
+from rigkit.datasets.face import make_synthetic_actor
+from rigkit.face.blendshapes import GenericModel
+from rigkit.face.metrics import blendshape_error, naive_copy
 
 
 def rel(A, B):
@@ -155,8 +157,6 @@ def test_realistic_session_refined_error_under_half_of_naive(ict_session):
     diag = float(np.linalg.norm(a.neutral.max(0) - a.neutral.min(0)))
     assert r[-1] < 3 * 1e-4 * diag * np.sqrt(3)
     # held-back scans are explained better by the refined rig than by the transferred one
-    from rigkit.face.pipeline import fit_scans
-
     def held(D):
         return np.sqrt(np.mean(fit_scans(a.neutral, D, a.holdout_scans, a.rigid, res.params)[3] ** 2))
 

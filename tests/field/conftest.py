@@ -60,7 +60,7 @@ def inner_point(mesh: Mesh, vertex: int, depth: float) -> np.ndarray:
 @pytest.fixture(scope="session")
 def knight(data_dir):
     """decimated-knight with a two-bone rig through its inside and distance weights."""
-    from rigkit.core.operators import winding_number
+    from rigkit.core.geometry import winding_number
     from rigkit.io import read_mesh
 
     mesh = read_mesh(data_dir / "meshes" / "small" / "decimated-knight.off")
@@ -77,7 +77,7 @@ def knight(data_dir):
 @pytest.fixture(scope="session")
 def eight(data_dir):
     """eight.off (genus 2) with a short two-bone rig just inside the surface."""
-    from rigkit.core.operators import winding_number
+    from rigkit.core.geometry import winding_number
     from rigkit.io import read_mesh
 
     mesh = read_mesh(data_dir / "meshes" / "polyvector" / "eight.off")

@@ -7,7 +7,7 @@ import pytest
 
 from rigkit.core import InputError, Mesh, Skeleton
 from rigkit.field import rig_field, write_field_outputs
-from rigkit.field.directional_io import read_rawfield, read_singularities
+from rigkit.io.directional import read_rawfield, read_singularities
 
 from .conftest import distance_weights, grid_strip
 
@@ -89,23 +89,62 @@ def test_reads_directional_reference_rawfield(data_dir):
     assert np.abs(np.einsum("fkj,fj->fk", raw, mesh.face_normals)).max() < 1e-4 * np.abs(raw).max()
 
 
-def test_ray_winding_numbers_equal_the_solid_angle_sum(knight, eight):
-    """The ray count for closed meshes agrees with the exact generalised winding number,
-    also for rays that graze vertices (points sharing a vertex's y and z)."""
-    from rigkit.field.pipeline import winding_numbers
+def test_bones_inside_counts_the_bones_whose_midpoint_is_inside(knight):
+    """The inside check (winding number of bone midpoints): a bone moved outside is not counted."""
+    mesh, sk, W = knight
+    assert rig_field(mesh, sk, W).bones_inside.all()
+    C = np.concatenate([sk.C, sk.C[[3]] + [3.0 * mesh.bbox_diagonal, 0, 0]])
+    out = Skeleton(C, np.concatenate([sk.BE, [[3, 4]]]))  # from a joint inside to one far outside
+    res = rig_field(mesh, out, np.concatenate([W, np.zeros((mesh.n_vertices, 1))], axis=1))
+    assert res.bones_inside.tolist() == [True, True, True, False]
+    assert res.to_dict()["bones_inside"] == 3
 
-    rng = np.random.default_rng(3)
-    for mesh in (knight[0], eight[0]):
-        lo, hi = mesh.V.min(0), mesh.V.max(0)
-        Q = rng.uniform(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo), (40, 3))
-        grazing = mesh.V[rng.choice(mesh.n_vertices, 10, replace=False)].copy()
-        grazing[:, 0] = rng.uniform(lo[0], hi[0], 10)  # same y, z as a vertex: the ray hits it
-        Q = np.concatenate([Q, grazing, mesh.V[:3]])  # and three points on the surface
-        ray = winding_numbers(mesh.V, mesh.F, Q, closed=True)
-        exact = winding_numbers(mesh.V, mesh.F, Q)
-        assert np.allclose(ray, exact, atol=1e-9)
-        assert np.allclose(ray[:50], np.rint(ray[:50]))  # off the surface: integers
-        assert 0 < (ray[:40] > 0.5).sum() < 40
+
+def test_stages_are_reported_and_timed(knight):
+    """The one progress protocol: each stage's name reported as it starts, and timed under that name."""
+    mesh, sk, W = knight
+    seen = []
+    res = rig_field(mesh, sk, W, progress=seen.append)
+    stages = ["topology", "inside_check", "frames_confidence", "solve", "matching", "energies_output"]
+    assert seen == stages
+    assert list(res.timings) == stages and list(res.to_dict()["timings_s"]) == stages
+    assert all(t >= 0 for t in res.timings.values())
+    assert sum(res.timings.values()) <= res.time_field_s
+
+
+def test_compute_rig_field_names_the_skinning_parameter(knight):
+    from rigkit.core.params import ParamError
+    from rigkit.field import compute_rig_field
+
+    mesh, sk, W = knight
+    with pytest.raises(ParamError, match="skinning: must be one of bbw, heat") as err:
+        compute_rig_field(mesh, sk, skinning="lbs")
+    assert err.value.param == "skinning"
+    given = compute_rig_field(mesh, sk, W=W)
+    assert given.weights_source == "given" and given.time_weights_s == 0.0
+
+
+def test_compute_rig_field_computes_heat_weights(eight):
+    from rigkit.field import compute_rig_field
+    from rigkit.skinning import compute_weights
+
+    mesh, sk, _ = eight
+    seen = []
+    res = compute_rig_field(mesh, sk, skinning="heat", progress=seen.append)
+    assert res.weights_source == "heat" and res.time_weights_s > 0
+    assert seen[0] == "weights" and seen[-6:] == ["topology", "inside_check", "frames_confidence", "solve",
+                                                   "matching", "energies_output"]
+    assert np.array_equal(res.W, compute_weights(mesh, sk, "heat").W)
+    same = rig_field(mesh, sk, res.W)
+    assert np.array_equal(same.X0, res.X0) and np.array_equal(same.X2, res.X2)
+
+
+def test_figures_are_written_with_the_outputs(tmp_path, knight):
+    mesh, sk, W = knight
+    res = rig_field(mesh, sk, W)
+    written = write_field_outputs(tmp_path / "new", res, figures={"a.png": b"\x89PNG-a", "b.png": b"\x89PNG-b"})
+    assert [p.name for p in written] == ["field.rawfield", "singularities.sings", "weights.dmat", "a.png", "b.png"]
+    assert (tmp_path / "new" / "b.png").read_bytes() == b"\x89PNG-b"
 
 
 def test_edge_topology_against_a_dictionary_of_half_edges(eight):

@@ -237,3 +237,56 @@ def test_lower_triangle_hermitian_factor_and_graph_order():
     x = factorize_hermitian_lower(sp.tril(A, format="csc")).solve(b)
     assert np.allclose(A @ x, b, atol=1e-10)
     assert np.allclose(x, np.linalg.solve(A.toarray(), b), atol=1e-10)
+
+
+@pytest.mark.parametrize("kw,param", [({"lambda_align": -0.1}, "lambda_align"), ({"lambda_smooth": np.inf}, "lambda_smooth"),
+                                      ({"lambda_orth": "high"}, "lambda_orth"), ({"lambda_orth": True}, "lambda_orth")])
+def test_field_params_errors_name_the_parameter(kw, param):
+    from rigkit.core.params import ParamError
+
+    with pytest.raises(ParamError) as err:
+        FieldParams(**kw)
+    assert err.value.param == param and str(err.value).startswith(f"{param}: ")
+    with pytest.raises(ParamError) as err:
+        FieldParams.preset("fancy")
+    assert err.value.param == "preset"
+
+
+def test_field_params_are_frozen_and_replaced_through_one_path():
+    import dataclasses
+
+    p = FieldParams.preset("alignment")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        p.lambda_align = 0.1
+    q = p.replace(lambda_smooth=1, lambda_orth=None)
+    assert (q.lambda_align, q.lambda_smooth, q.lambda_orth) == (0.999, 1.0, 0.0005)
+    assert isinstance(q.lambda_smooth, float) and p.lambda_smooth == 0.0005
+    assert FieldParams.from_dict(q.to_dict()) == q
+
+
+def test_solve_info_reports_the_regulariser_and_the_eigenvalue(knight):
+    from rigkit.field.polyvector import REGULARISER
+
+    mesh, sk, W = knight
+    lin = rig_field(mesh, sk, W, FieldParams(0.5, 0.25, 0.25))
+    assert lin.info.mode == "linear" and lin.info.eigenvalue is None
+    assert lin.info.regulariser == pytest.approx(REGULARISER * 1.0)
+    eig = rig_field(mesh, sk, W, FieldParams(0, 2, 1))
+    assert eig.info.mode == "eigen" and eig.info.regulariser == pytest.approx(REGULARISER * 3.0)
+    # the eigenvalue is lambda_smooth times the smoothness of the area-normalised X0 (X2 = 0)
+    assert eig.info.eigenvalue == pytest.approx(2 * eig.energies["smoothness"] / eig.frames.area.sum(), rel=1e-6)
+
+
+def test_frames_map_tangent_vectors_both_ways(knight):
+    from rigkit.field.frames import face_frames
+
+    mesh = knight[0]
+    fr = face_frames(mesh.V, mesh.F)
+    z = RNG.normal(size=(mesh.n_faces, 2)) @ np.array([1.0, 1j])
+    T = fr.to_3d(z)
+    assert np.allclose(np.einsum("ij,ij->i", T, fr.N), 0, atol=1e-12)  # tangent
+    assert np.allclose(fr.to_complex(T), z, atol=1e-12)
+    Z = np.stack([z, 1j * z], axis=1)
+    assert np.allclose(fr.to_complex(fr.to_3d(Z) + 5.0 * fr.N[:, None, :]), Z, atol=1e-12)  # normal part dropped
+    # i z is z turned a quarter counter-clockwise about the normal: N x T
+    assert np.allclose(fr.to_3d(1j * z), np.cross(fr.N, T), atol=1e-12)

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from rigkit.core.operators import winding_number
+from rigkit.core.geometry import winding_number
 from rigkit.io import read_mesh, read_tgf
 
 from tests.conftest import EXAMPLES

@@ -159,6 +159,9 @@ def test_zero_weight_vertices_bind_to_nearest_bone(tmp_path, gltf_validate):
     assert clear.sum() > 0.5 * fallback.sum()
     np.testing.assert_array_equal(np.argmax(g.W, axis=1)[clear], nearest[clear])
     np.testing.assert_allclose(g.W.max(axis=1), 1.0)
+    # the ring at the joint is equally near both bones: it goes to the first, whatever the rounding
+    tie = fallback & ~clear
+    assert tie.any() and (joints[tie, 0] == 0).all()
 
 
 def test_more_than_256_bones_uses_unsigned_short_joints(tmp_path, gltf_validate):
@@ -336,7 +339,7 @@ def test_bone_tails_round_trip_exactly(tmp_path, gltf_validate):
 
 def test_bone_tails_without_extras_fall_back(tmp_path, arm):
     """A file without stored tails: inner bones end at their child, leaf tips are estimated inside the mesh."""
-    from rigkit.core.operators import winding_number
+    from rigkit.core.geometry import winding_number
 
     mesh, skel, W = arm
     out = tmp_path / "arm.glb"

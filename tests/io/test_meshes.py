@@ -21,7 +21,7 @@ def _prism():
     return V, polys
 
 
-def _obj_text(V, polys, one_based=True):
+def _obj_text(V, polys):
     lines = [f"v {x!r} {y!r} {z!r}" for x, y, z in V.tolist()]
     lines += ["f " + " ".join(str(i + 1) for i in p) for p in polys]
     return "\n".join(lines) + "\n"
@@ -123,6 +123,7 @@ def test_medit_round_trip(tmp_path, data_dir):
     np.testing.assert_array_equal(F2, F)
     write_medit(out, V, T)  # without triangles
     V3, T3, F3 = read_medit(out)
+    np.testing.assert_array_equal(V3, V)
     np.testing.assert_array_equal(T3, T)
     assert F3.shape == (0, 3)
 

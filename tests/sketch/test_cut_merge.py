@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from rigkit.core.operators import winding_number
+from rigkit.core.geometry import point_segment_distances, winding_number
 from rigkit.sketch.metrics import self_intersections
 from rigkit.sketch.model import RiggedModel
 from tests.sketch.conftest import capsule_stroke, stroke_of
@@ -23,7 +23,7 @@ def check_part(p):
     np.testing.assert_allclose(p.W.sum(axis=1), 1.0, atol=1e-9)
 
 
-def rows_by_position(before_V, before_W, after_V, after_W):
+def rows_by_position(before_V, after_V):
     """Pairs of rows of vertices that did not move (matched by exact position)."""
     d, idx = cKDTree(before_V).query(after_V)
     same = d < 1e-12
@@ -52,8 +52,6 @@ def test_cut_gives_two_valid_parts(worm_cut):
 
 def original_bone_of(before, p):
     """For each bone of piece ``p``, the bone of ``before`` it lies on (both ends on that segment)."""
-    from rigkit.skinning.weights import point_segment_distances
-
     C0, BE0 = before.skeleton.C, before.skeleton.BE
     D = point_segment_distances(p.skeleton.C, C0[BE0[:, 0]], C0[BE0[:, 1]])[0]  # (joints, old bones)
     return np.array([int(np.argmin(D[a] + D[b])) for a, b in p.skeleton.BE])
@@ -65,7 +63,7 @@ def test_cut_changes_weights_only_near_the_seam(worm_cut):
     for p in m.parts:
         cols = original_bone_of(before, p)
         removed = np.setdiff1d(np.arange(before.skeleton.n_bones), cols)
-        ia, ib = rows_by_position(before.mesh.V, before.W, p.mesh.V, p.W)
+        ia, ib = rows_by_position(before.mesh.V, p.mesh.V)
         W0 = before.W[ib]
         Wn = p.W[ia]
         untouched = W0[:, removed].sum(axis=1) == 0
@@ -120,7 +118,7 @@ def test_merge_changes_weights_only_near_the_seam(merged):
     A, B, m = merged
     p = m.parts[0]
     bA = A.skeleton.n_bones
-    ia, ib = rows_by_position(A.mesh.V, A.W, p.mesh.V, p.W)
+    ia, ib = rows_by_position(A.mesh.V, p.mesh.V)
     seam_x = (450 - 400) / 400
     far = p.mesh.V[ia, 0] < seam_x - 0.3
     assert far.sum() > 100

@@ -11,6 +11,7 @@ from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
 from rigkit.core.skeleton import Skeleton
 from rigkit.sketch.model import RiggedModel
+from rigkit.sketch.session import load_session, save_session
 from tests.sketch.conftest import capsule_stroke, stroke_of
 from tests.sketch.test_cut_merge import check_part
 
@@ -45,10 +46,10 @@ def test_arm_with_weights_round_trips_bit_for_bit(tmp_path, arm):
     np.testing.assert_allclose(p.W.sum(axis=1), 1.0, atol=1e-12)
     assert m.operations[0]["op"] == "import_rig"
     path = tmp_path / "arm.json"
-    m.save(path)
+    save_session(m, path)
     data = json.loads(path.read_text())
     assert data["version"] == 1 and [o["op"] for o in data["operations"]] == ["import_rig"]
-    again = RiggedModel.load(path)
+    again = load_session(path)
     _same_parts(m, again)
     assert again.operations == m.operations
     # posing the imported arm: rotating a leaf bone moves its vertices only
@@ -100,8 +101,8 @@ def test_cut_merge_pose_on_an_imported_part_replay(tmp_path, worm_part):
     V = m.pose(q)
     assert np.abs(V - V0).max() > 1e-3
     path = tmp_path / "s.json"
-    m.save(path)
-    again = RiggedModel.load(path)
+    save_session(m, path)
+    again = load_session(path)
     assert [o["op"] for o in again.operations] == ["import_rig", "cut", "add_part", "merge", "pose"]
     _same_parts(m, again)
     np.testing.assert_array_equal(again.posed_vertices(), m.posed_vertices())
@@ -114,7 +115,7 @@ def test_command_replays_a_session_with_an_import(tmp_path, worm_part, gltf_vali
     m.add_rig(worm_part.mesh, worm_part.skeleton)
     m.split_bone(0)
     session = tmp_path / "s.json"
-    m.save(session)
+    save_session(m, session)
     out = tmp_path / "m.glb"
     assert main(["sketch", str(session), "-o", str(out), "--quiet"]) == 0
     assert gltf_validate(out)["numErrors"] == 0
@@ -122,7 +123,7 @@ def test_command_replays_a_session_with_an_import(tmp_path, worm_part, gltf_vali
     data = json.loads(session.read_text())
     del data["operations"][0]["W"]
     session.write_text(json.dumps(data))
-    again = RiggedModel.load(session)
+    again = load_session(session)
     check_part(again.parts[0])
 
 

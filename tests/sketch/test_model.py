@@ -1,16 +1,24 @@
-"""RiggedModel: undo/redo, save/load, posing, and bad input leaving the model unchanged."""
+"""RiggedModel: undo/redo, save/load, posing, parameters, progress, and bad input leaving the model unchanged."""
 
 from __future__ import annotations
 
 import json
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from rigkit.core.errors import InputError
-from rigkit.sketch.model import RiggedModel
-from rigkit.sketch.session import load_session, replay
-from rigkit.skinning.deform import axis_angle_quat
+from rigkit.core.params import ParamError
+from rigkit.core.rig import Rig
+from rigkit.core.transforms import axis_angle_quat
+from rigkit.sketch.build import BUILD_STAGES, build_part
+from rigkit.sketch.inflate import InflateParams
+from rigkit.sketch.model import OPERATIONS, RiggedModel
+from rigkit.sketch.part import Canvas, SketchParams
+from rigkit.sketch.session import load_session, replay, save_session
+from rigkit.sketch.skeletonize import SkeletonParams
 from tests.sketch.conftest import capsule_stroke
 
 
@@ -52,11 +60,11 @@ def test_undo_redo(two_parts):
 
 def test_save_load_round_trip(tmp_path, two_parts):
     path = tmp_path / "s.json"
-    two_parts.save(path)
+    save_session(two_parts, path)
     data = json.loads(path.read_text())
     assert data["version"] == 1 and data["canvas"] == [800.0, 600.0]
     assert [op["op"] for op in data["operations"]] == ["add_part", "add_part"]
-    m2 = RiggedModel.load(path)
+    m2 = load_session(path)
     assert same(snapshot(two_parts), snapshot(m2))
 
 
@@ -165,3 +173,62 @@ def test_skeleton_editing_keeps_a_valid_rig():
     np.testing.assert_allclose(m.parts[0].skeleton.C[j], old + [dx / 400, -0.025, 0.0], atol=1e-12)
     check_part(m.parts[0])
     assert [op["op"] for op in m.operations] == ["add_part", "split_bone", "collapse_bone", "move_joint"]
+
+
+def test_can_undo_and_can_redo_follow_the_stack():
+    m = RiggedModel((800, 600))
+    assert not m.can_undo and not m.can_redo
+    m.add_part(capsule_stroke((200, 300), (450, 300), 40))
+    assert m.can_undo and not m.can_redo
+    m.undo()
+    assert not m.can_undo and m.can_redo
+    m.redo()
+    assert m.can_undo and not m.can_redo
+    m.undo()
+    m.add_part(capsule_stroke((200, 300), (450, 300), 40))  # a new operation drops the redo stack
+    assert m.can_undo and not m.can_redo
+
+
+@pytest.mark.parametrize("cls,name,value", [
+    (SketchParams, "isodistance", 0.0), (SketchParams, "laplacian_iterations", -1),
+    (SketchParams, "laplacian_rate", 1.5), (SketchParams, "smoothing_factor", 2.5),
+    (SketchParams, "remesh_length", -10.0), (SketchParams, "remesher", "loop"),
+    (SketchParams, "prune", 0.0), (SketchParams, "contract", -1.0),
+    (InflateParams, "height_smoothing", -2), (InflateParams, "laplacian_rate", -0.1),
+    (SkeletonParams, "dp", 0.0), (SkeletonParams, "spur", -1.0),
+])
+def test_bad_parameters_name_the_parameter(cls, name, value):
+    with pytest.raises(ParamError) as err:
+        cls(**{name: value})
+    assert err.value.param == name
+
+
+def test_params_are_frozen_and_round_trip():
+    p = SketchParams(remesher="botsch", isodistance=8)
+    assert SketchParams.from_dict(p.to_dict()) == p and p.isodistance == 8.0
+    with pytest.raises(AttributeError):
+        p.isodistance = 5.0  # frozen
+
+
+def test_progress_names_the_stages_of_a_part_and_the_operations_of_a_session():
+    seen = []
+    part = build_part(capsule_stroke((200, 300), (450, 300), 40), Canvas(), progress=seen.append)
+    assert tuple(seen) == BUILD_STAGES
+    assert isinstance(part, Rig) and not part.W.flags.writeable
+    seen.clear()
+    stroke = capsule_stroke((200, 300), (450, 300), 40)
+    replay({"version": 1, "canvas": [800, 600], "operations": [{"op": "add_part", "stroke": stroke},
+                                                               {"op": "split_bone", "bone": 0}]}, progress=seen.append)
+    assert seen == ["operation 1/2 (add_part)", "operation 2/2 (split_bone)"]
+
+
+def test_every_operation_is_dispatched_and_documented():
+    """The dispatch table of RiggedModel.apply and the table of docs/sketch.md list the same operations."""
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "sketch.md").read_text()
+    documented = set(re.findall(r"^\| `(\w+)` \|", doc, flags=re.M))
+    assert documented == set(OPERATIONS)
+    m = RiggedModel((800, 600))
+    with pytest.raises(InputError, match="needs field"):
+        m.apply({"op": "merge", "part": 0})
+    assert m.apply({"op": "add_part", "stroke": capsule_stroke((200, 300), (450, 300), 40)}) == 0
+    assert [op["op"] for op in m.operations] == ["add_part"]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rigkit.core.errors import InputError
-from rigkit.core.operators import winding_number
+from rigkit.core.geometry import winding_number
 from rigkit.sketch.metrics import self_intersections, silhouette_iou
 from tests.conftest import DATA
 from tests.sketch.conftest import built_model

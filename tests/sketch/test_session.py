@@ -7,8 +7,9 @@ import json
 import numpy as np
 import pytest
 
+from rigkit.io.gltf import read_glb
 from rigkit.sketch.model import RiggedModel
-from rigkit.sketch.session import load_session
+from rigkit.sketch.session import load_session, save_session
 from tests.conftest import EXAMPLES
 from tests.sketch.test_cut_merge import check_part
 
@@ -31,8 +32,8 @@ def test_session_replays_to_a_valid_posed_model(model):
 
 def test_session_round_trips(tmp_path, model):
     path = tmp_path / "again.json"
-    model.save(path)
-    again = RiggedModel.load(path)
+    save_session(model, path)
+    again = load_session(path)
     assert again.operations == model.operations
     a, b = model.parts[0], again.parts[0]
     np.testing.assert_array_equal(a.mesh.F, b.mesh.F)
@@ -91,3 +92,15 @@ def test_two_part_glb_validates(tmp_path, gltf_validate):
     path = tmp_path / "two.glb"
     m.to_glb(path)
     assert gltf_validate(path)["numErrors"] == 0
+
+
+def test_posed_glb_bakes_the_pose(model):
+    """``to_glb(posed=True)``: the file's mesh is the posed mesh and its bones start at the posed joints."""
+    rest, posed = read_glb(model.to_glb()), read_glb(model.to_glb(posed=True))
+    np.testing.assert_allclose(rest.V, model.parts[0].mesh.V, atol=1e-6)
+    np.testing.assert_allclose(posed.V, model.posed_vertices(), atol=1e-6)
+    assert np.abs(posed.V - rest.V).max() > 1e-3
+    heads = model.posed_joints()[model.skeleton.tree.BE[:, 0]]
+    np.testing.assert_allclose(posed.bone_heads, heads, atol=1e-6)
+    np.testing.assert_allclose(posed.W, rest.W)
+    np.testing.assert_array_equal(posed.F, rest.F)

@@ -10,7 +10,7 @@ import trimesh
 from rigkit.core import InputError, Mesh, Skeleton
 from rigkit.io import read_mesh, read_tgf
 from rigkit.skinning import bbw_solve, bbw_weights, compute_weights, tetrahedralize_with_bones
-from rigkit.skinning.weights import solid_angle_winding
+from rigkit.core.geometry import winding_number
 
 
 def _decimated(path, faces):
@@ -116,7 +116,7 @@ def test_joint_outside_the_mesh_warns_and_weights_stay_valid(data_dir):
     # The elephant's joints 6 and 19 (0-based) are outside its surface.
     mesh = _decimated(data_dir / "rigs/elephant/elephant.obj", 2000)
     sk = read_tgf(data_dir / "rigs/elephant/elephant.tgf")
-    assert (solid_angle_winding(mesh.V, mesh.F, sk.C[[6, 19]]) < 0.5).all()
+    assert (winding_number(mesh.V, mesh.F, sk.C[[6, 19]]) < 0.5).all()
     r = bbw_weights(mesh, sk)
     outside = [w for w in r.warnings if "outside the mesh" in w]
     assert outside and "6" in outside[0] and "19" in outside[0]

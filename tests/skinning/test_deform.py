@@ -5,18 +5,8 @@ import pytest
 
 from rigkit.core import InputError, Mesh, Skeleton
 from rigkit.io import read_dmat, read_mesh, read_tgf
-from rigkit.skinning.deform import (
-    axis_angle_quat,
-    dqs,
-    forward_kinematics,
-    lbs,
-    matrix_to_quat,
-    pose_vertices,
-    posed_joints,
-    quat_mul,
-    quat_to_matrix,
-    read_pose,
-)
+from rigkit.core.transforms import axis_angle_quat, matrix_to_quat, quat_mul, quat_to_matrix
+from rigkit.skinning.deform import dqs, forward_kinematics, lbs, pose_vertices, posed_joints, read_pose
 from tests.conftest import DATA
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])

@@ -1,10 +1,11 @@
-"""Fixtures for the studio's tests: a real server on a free loopback port, the browser driver."""
+"""Fixtures for the studio's tests: a real server on a free loopback port, the browser driver, the test build."""
 
 from __future__ import annotations
 
 import json
 import shutil
 import socket
+import subprocess
 import threading
 import time
 import urllib.error
@@ -16,6 +17,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 WEB = ROOT / "web"
 PLAYWRIGHT = WEB / "node_modules" / "playwright-core"
+ESBUILD = WEB / "node_modules" / "esbuild"
 STATIC = ROOT / "src" / "rigkit" / "web" / "static"
 
 
@@ -29,6 +31,7 @@ class LiveServer:
 
         self.app = create_app(**kw)
         self.store = self.app.store
+        self.static_dir = Path(kw.get("static_dir", STATIC))
         sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind(("127.0.0.1", 0))
@@ -91,10 +94,21 @@ def require_browser():
         missing.append("Node.js (`apt-get install nodejs npm`)")
     if chromium is None:
         missing.append("Debian's chromium (`apt-get install chromium`)")
-    if not PLAYWRIGHT.is_dir():
-        missing.append(f"npm package playwright-core (`npm install` in {WEB})")
-    if not (STATIC / "index.html").is_file():
-        missing.append(f"the built front end (`npm run build` in {WEB})")
+    if not PLAYWRIGHT.is_dir() or not ESBUILD.is_dir():
+        missing.append(f"npm packages playwright-core and esbuild (`npm ci` in {WEB})")
     if missing:
         pytest.fail("browser tests need " + ", ".join(missing))
     return node, chromium
+
+
+def build_test_front_end(node: str, out: Path) -> Path:
+    """The front end with the browser tests' hooks (``web/src/testing.js``), built into ``out``.
+
+    The shipped bundle (``src/rigkit/web/static``) has no hooks; the browser
+    tests serve this build instead (``create_app(static_dir=out)``).
+    """
+    proc = subprocess.run([node, str(WEB / "scripts" / "build.mjs"), "--test", str(out)], cwd=WEB,
+                          capture_output=True, text=True, timeout=120)
+    if proc.returncode != 0 or not (out / "app.js").is_file():
+        pytest.fail(f"building the test front end failed: {proc.stderr[-2000:]}")
+    return out

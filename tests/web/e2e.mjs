@@ -4,7 +4,9 @@
 //   CHROMIUM=/usr/bin/chromium node tests/web/e2e.mjs
 // Writes DIR/results.json (one entry per step, written after every step) and
 // one screenshot per step, DIR/NN-step.png. Steps never stop the run: a failed
-// step records its error and the next one goes on.
+// step records its error and the next one goes on. The page must be the test
+// build of the front end (`node web/scripts/build.mjs --test DIR`, which adds
+// web/src/testing.js): the `window.rigkit` hooks read here are not shipped.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';

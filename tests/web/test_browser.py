@@ -4,7 +4,10 @@ One browser run (``e2e.mjs``) draws a 300-point stroke, poses a joint, draws a
 second part, drags it onto the first (merge), cuts, splits and collapses a
 bone, moves a joint, undoes and redoes, exports the GLB, saves, clears and
 reloads the session and imports the exported GLB. Each test below checks one
-step, through the page and through the HTTP API of the same session.
+step, through the page and through the HTTP API of the same session. The page
+is the test build of the front end (``web/src/testing.js``: the shipped code
+plus the ``window.rigkit`` hooks the script reads), served from a temporary
+folder; the shipped bundle has no hooks (``test_shipped_bundle_has_no_test_hooks``).
 Screenshots of every step are left in the test's output folder and copied to
 ``docs/screenshots/`` when ``RIGKIT_SCREENSHOTS=1``.
 """
@@ -19,7 +22,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from tests.web.conftest import PLAYWRIGHT, ROOT, LiveServer, require_browser
+from rigkit.web import STATIC_DIR
+from tests.web.conftest import PLAYWRIGHT, ROOT, LiveServer, build_test_front_end, require_browser
 
 SCRIPT = ROOT / "tests" / "web" / "e2e.mjs"
 
@@ -29,7 +33,8 @@ def session(tmp_path_factory):
     """Run the browser session once; yields (results, out_dir, server)."""
     node, chromium = require_browser()
     out = tmp_path_factory.mktemp("web_e2e")
-    server = LiveServer()
+    front_end = build_test_front_end(node, tmp_path_factory.mktemp("web_test_build"))
+    server = LiveServer(static_dir=front_end)
     env = dict(os.environ, RIGKIT_URL=server.url, OUT_DIR=str(out), PLAYWRIGHT_CORE=str(PLAYWRIGHT), CHROMIUM=chromium)
     try:
         proc = subprocess.run([node, str(SCRIPT)], env=env, cwd=ROOT, capture_output=True, text=True, timeout=240)
@@ -187,3 +192,15 @@ def test_import_glb(session):
     m = rec["model"]
     assert m["mesh"]["closed"] and m["bones"] >= 1, m
     step(results, "view")
+
+
+def test_shipped_bundle_has_no_test_hooks(session):
+    """The bundle ``rigkit serve`` ships is built from main.js alone; only the test build has the hooks."""
+    _, _, server = session
+    assert "skinnedPositions" in (server.static_dir / "app.js").read_text()  # the test build the page ran
+    shipped = STATIC_DIR / "app.js"
+    assert shipped.is_file(), "the shipped front end is not built (`npm run build` in web/)"
+    js = shipped.read_text()
+    for hook in ("skinnedPositions", "snapPreview", "canvasOrigin", "partPage", "jointPage"):
+        assert hook not in js, f"the shipped bundle contains the test hook {hook}"
+    assert "add_part" in js and "getCoalescedEvents" in js  # it is the studio all the same

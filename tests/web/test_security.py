@@ -11,6 +11,7 @@ import json
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -225,12 +226,14 @@ def test_client_paths_are_never_opened(server, tmp_path):
         for h in ({"X-Rigkit-Session": c}, {"Cookie": f"rigkit_session={c}"}):
             status, headers, raw = server.request("GET", "/api/model", headers=h)
             assert status == 200 and headers["X-Rigkit-Session"] != c
+        # the hook sees the server's own opens: a static asset
+        status, _, _ = server.request("GET", "/static/style.css", sid=sid)
+        assert status == 200
         time.sleep(0.2)
     finally:
         active[0] = False
     assert not [p for p in opened if canary.name in p], f"the server opened a client-named path: {opened}"
-    # and the server did work in that time (it opened its own files: temporary imports, static assets)
-    assert opened
+    assert [p for p in opened if p.endswith("style.css")], f"the audit hook saw no open of the server's own files: {opened}"
 
 
 def test_static_front_end_and_health(server):
@@ -260,3 +263,32 @@ def test_serve_command_binds_loopback_and_prints_url():
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+def test_create_app_writes_nothing_into_its_package(live_server, tmp_path):
+    """The app only reads its front end: a missing build is not created, the package folder is untouched."""
+    import rigkit.web
+
+    pkg = Path(rigkit.web.__file__).parent
+
+    def listing():
+        return sorted((str(p.relative_to(pkg)), p.stat().st_mtime_ns) for p in pkg.rglob("*") if "__pycache__" not in p.parts)
+
+    before = listing()
+    missing = tmp_path / "no-front-end"
+    server = live_server(warm=False, static_dir=missing)
+    status, _, raw = server.request("GET", "/")
+    assert status == 503 and b"not built" in raw
+    assert server.request("GET", "/static/app.js")[0] == 404
+    status, _, st = server.json("GET", "/api/health")
+    assert status == 200 and st["static"] is False
+    assert not missing.exists()
+    # a built front end elsewhere is served from there
+    built = tmp_path / "built"
+    built.mkdir()
+    (built / "index.html").write_text("<title>rigkit studio test build</title>")
+    other = live_server(warm=False, static_dir=built)
+    status, _, raw = other.request("GET", "/")
+    assert status == 200 and b"test build" in raw
+    assert other.request("GET", "/static/index.html")[0] == 200
+    assert listing() == before

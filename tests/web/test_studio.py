@@ -1,4 +1,4 @@
-"""The studio's request layer without a server: page views, state encoding, GLB skeletons."""
+"""The studio's request layer without a server: page views, state encoding, imports from memory."""
 
 from __future__ import annotations
 
@@ -8,13 +8,18 @@ import numpy as np
 import pytest
 
 from rigkit.core.errors import InputError
-from rigkit.sketch.model import Canvas, view_rotation
-from rigkit.web.studio import PageView, Studio, skeleton_from_glb, view
+from rigkit.core.geometry import winding_number
+from rigkit.core.mesh import Mesh
+from rigkit.core.transforms import matrix_to_quat
+from rigkit.io.gltf import read_glb, skeleton_from_glb
+from rigkit.sketch.model import RiggedModel
+from rigkit.sketch.part import Canvas, view_rotation
+from rigkit.web.protocol import PageView, view
+from rigkit.web.studio import Studio
+from tests.conftest import EXAMPLES
 
 
 def _quat_from_matrix(R):
-    from rigkit.skinning.deform import matrix_to_quat
-
     return matrix_to_quat(R[None])[0]
 
 
@@ -71,8 +76,6 @@ def test_state_encodes_the_model():
 
 def test_glb_skeleton_round_trip(tmp_path):
     """Without stored tails (another tool's file): the same bones, leaf tips estimated inside the mesh."""
-    from rigkit.io.gltf import read_glb
-
     st = Studio()
     t = np.linspace(0, 2 * np.pi, 200, endpoint=False)
     r = 1 + 0.45 * np.cos(3 * t)  # a three-lobed outline: a branching skeleton
@@ -82,8 +85,6 @@ def test_glb_skeleton_round_trip(tmp_path):
     p = tmp_path / "m.glb"
     p.write_bytes(m.to_glb())
     g = read_glb(p)
-    from rigkit.core.mesh import Mesh
-
     sk = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb")
     tree = m.skeleton.tree
     assert sk.n_bones == m.skeleton.n_bones
@@ -94,8 +95,6 @@ def test_glb_skeleton_round_trip(tmp_path):
     assert np.allclose(sk.C[sk.BE[inner, 1]], m.skeleton.C[tree.BE[inner, 1]], atol=1e-6)
     assert g.W.shape == m.W.shape
     # with the file's weights, the estimated leaf tips lie inside the mesh
-    from rigkit.core.operators import winding_number
-
     skw = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb", g.W)
     tips = skw.C[skw.BE[~inner, 1]]
     assert (np.asarray(winding_number(g.V, g.F, tips)) > 0.5).all()
@@ -103,8 +102,6 @@ def test_glb_skeleton_round_trip(tmp_path):
 
 def test_import_obj_tgf_then_save_and_load():
     """An imported OBJ + TGF becomes an editable, poseable part that survives save/load."""
-    from tests.conftest import EXAMPLES
-
     st = Studio()
     out = st.import_obj_tgf((EXAMPLES / "creature.obj").read_text(), (EXAMPLES / "creature.tgf").read_text())
     m = st.model
@@ -135,8 +132,6 @@ def _branching_model():
 
 def test_glb_import_recovers_the_skeleton_exactly(tmp_path):
     """A GLB written by the library comes back with every joint, leaf tips included, as an editable part."""
-    from rigkit.io.gltf import read_glb
-
     st = _branching_model()
     m = st.model
     data = m.to_glb()
@@ -144,8 +139,6 @@ def test_glb_import_recovers_the_skeleton_exactly(tmp_path):
     p.write_bytes(data)
     g = read_glb(p)
     assert not g.bone_tails_estimated.any()
-    from rigkit.core.mesh import Mesh
-
     sk = skeleton_from_glb(g.bone_heads, g.bone_parents, Mesh(g.V, g.F), "m.glb", g.W, g.bone_tails)
     ref = m.skeleton
     tree = ref.tree
@@ -185,7 +178,40 @@ def test_glb_import_of_a_two_part_model_gives_two_parts():
 def test_no_studio_specific_model():
     """The studio drives the library's own RiggedModel (imports are library operations)."""
     import rigkit.web.studio as studio
-    from rigkit.sketch.model import RiggedModel
 
     assert type(Studio().model) is RiggedModel
     assert not hasattr(studio, "studio_model_class")
+
+
+def test_imports_are_read_from_memory():
+    """Uploads never touch the disk: no file is opened while an OBJ + TGF or a GLB is imported."""
+    import sys
+
+    obj, tgf = (EXAMPLES / "creature.obj").read_text(), (EXAMPLES / "creature.tgf").read_text()
+    glb = _branching_model().model.to_glb()
+    Studio().import_obj_tgf(obj, tgf)  # once first, so that lazy imports of modules are done
+    Studio().import_glb(glb)
+    opened, active = [], [True]
+
+    def hook(event, args):
+        if active[0] and event == "open":
+            opened.append(args[0])
+
+    sys.addaudithook(hook)  # cannot be removed: switched off at the end
+    try:
+        a, b = Studio(), Studio()
+        a.import_obj_tgf(obj, tgf)
+        b.import_glb(glb)
+    finally:
+        active[0] = False
+    assert not opened, opened
+    assert a.n_parts == 1 and b.n_parts == 1
+
+
+def test_import_errors_name_the_upload_not_a_path():
+    st = Studio()
+    with pytest.raises(InputError, match=r"^import\.obj: face 0 has vertex index 9"):
+        st.import_obj_tgf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "1 0 0 0\n2 1 0 0\n#\n1 2\n")
+    with pytest.raises(InputError, match=r"^import\.glb: not a binary glTF"):
+        st.import_glb(b"solid stl")
+    assert st.n_parts == 0 and st.rev == 0

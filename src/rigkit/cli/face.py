@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-import argparse
+from pathlib import Path
 
-from rigkit.cli.common import Progress, add_parser, check_output_folder, write_json
+import numpy as np
+
+from rigkit.cli.common import Progress, add_parser, add_settings, check_output_folder, write_json
+from rigkit.io import write_mesh
+from rigkit.io.settings import load_params
 
 FORMATS = """\
 file formats:
@@ -37,19 +41,18 @@ def register(sub):
         "rigkit face --generic generic/ --target actor_neutral.obj --samples scans/ -o out/ "
         "--combos combos.json --json out/stats.json",
     )
-    p.epilog = FORMATS + "\n" + p.epilog
-    p.formatter_class = argparse.RawDescriptionHelpFormatter
+    p.epilog = FORMATS + "\n" + p.epilog  # add_parser's formatter keeps the layout
     p.add_argument("--generic", required=True, metavar="DIR", help="generic rig folder (neutral.obj + shapes)")
     p.add_argument("--target", required=True, metavar="NEUTRAL.obj", help="the actor's neutral")
     p.add_argument("--samples", required=True, metavar="DIR", help="folder of scans (OBJ)")
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")
-    p.add_argument("--settings", metavar="FILE", help="FaceParams overrides (TOML/JSON)")
+    add_settings(p, "FaceParams")
     p.add_argument("--keep", metavar="FILE", help="blendshapes not to optimise")
     p.add_argument("--stationary-mask", metavar="FILE", help="vertices that never move")
     p.add_argument("--rigid-mask", metavar="FILE", help="vertices used to align the scans")
     p.add_argument("--weights-init", metavar="FILE", help="initial weight guesses per scan")
     p.add_argument("--combos", metavar="FILE", help="combination shapes to build")
-    p.add_argument("--iterations", type=int, metavar="N", help="refinement iterations (overrides settings)")
+    p.add_argument("--iterations", type=int, metavar="N", help="refinement iterations (overrides --settings)")
     p.add_argument("--debug", action="store_true", help="write the shapes of every iteration as OBJ")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
     p.add_argument("--png", metavar="FIG.png", help="figure: the shapes refinement changed most, before / after")
@@ -57,28 +60,18 @@ def register(sub):
 
 
 def run(args) -> int:
-    from pathlib import Path
-
-    from rigkit.core.errors import InputError
-    from rigkit.face import files
-    from rigkit.face.pipeline import FaceParams, build_face_rig
-    from rigkit.io import write_mesh
+    # Deferred imports: the face pipeline (scipy, qpsolvers), the glTF writer (pygltflib, scipy.spatial) and
+    # matplotlib load only when the command runs: with every system imported at module level `rigkit --help`
+    # takes 0.95 s, not 0.3 s
+    from rigkit.face import FaceParams, build_face_rig, files, split_asymmetric  # deferred, see above
+    from rigkit.io.gltf import write_glb  # deferred, see above
 
     out = Path(args.output)
     check_output_folder(out)
     prog = Progress(["read", "rig", "write"], args.quiet, desc="face")
     try:
-        with prog.stage("read"):
-            if args.settings:
-                from rigkit.io.settings import load_settings
-
-                params = load_settings(args.settings, FaceParams)
-            else:
-                params = FaceParams()
-            if args.iterations is not None:
-                if args.iterations < 0:
-                    raise InputError("must be >= 0", "--iterations")
-                params.iterations = args.iterations
+        with prog.step("read"):
+            params = load_params(FaceParams, args.settings, iterations=args.iterations)
             combos = files.read_json(args.combos, "combos") if args.combos else None
             combo_names = list(combos) if isinstance(combos, dict) else []
             generic, combo_shapes = files.read_generic_dir(args.generic, combo_names)
@@ -91,42 +84,39 @@ def run(args) -> int:
             keep = files.read_keep(args.keep) if args.keep else ()
         out.mkdir(parents=True, exist_ok=True)
         mesh = target
+        # the names of the rig's shapes (split into halves first with split_asymmetric), for --debug
+        shape_names = list(split_asymmetric(generic, 1.0).names if params.split_asymmetric else generic.names)
 
-        def on_iteration(i, deltas, W):
-            prog.bar.set_postfix_str(f"refine: iteration {i}/{params.iterations}")
-            if args.debug:
-                d = out / "debug" / f"iter{i}"
-                d.mkdir(parents=True, exist_ok=True)
-                for name, delta in zip(names_holder[0], deltas):
-                    write_mesh(d / f"{name}.obj", mesh, mesh.V + delta)
+        def on_iteration(i, deltas, W):  # noqa: ARG001 - the pipeline's callback signature
+            d = out / "debug" / f"iter{i}"
+            d.mkdir(parents=True, exist_ok=True)
+            for name, delta in zip(shape_names, deltas):
+                write_mesh(d / f"{name}.obj", mesh, mesh.V + delta)
 
-        names_holder = [list(generic.names)]
-        if params.split_asymmetric:
-            from rigkit.face.combos import split_asymmetric
-
-            names_holder[0] = list(split_asymmetric(generic, 1.0).names)  # the names only
-        stage = _Stages(prog)
-        with prog.stage("rig"):
+        with prog.step("rig"):
             res = build_face_rig(generic, target.V, scans, params, scan_names=scan_names, keep=keep,
                                  stationary=stationary, rigid=rigid, weights_init=guesses, combos=combos,
-                                 combo_shapes=combo_shapes, on_iteration=on_iteration, progress=stage)
-        with prog.stage("write"):
+                                 combo_shapes=combo_shapes, on_iteration=on_iteration if args.debug else None,
+                                 progress=prog)
+        with prog.step("write"):
             write_mesh(out / "neutral.obj", mesh, res.rig.neutral)
             for name, delta in zip(res.rig.names, res.rig.deltas):
                 write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
             for name, delta in zip(res.combo_names, res.combo_deltas):
                 write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
             write_json(out / "weights.json", res.weights_dict())
-            glb = _write_glb(out / "rig.glb", mesh, res)
+            glb = out / "rig.glb"  # the neutral with one morph target per blendshape, then one per combo
+            write_glb(glb, mesh.with_vertices(res.rig.neutral),
+                      morph_deltas=np.concatenate([res.rig.deltas, res.combo_deltas]),
+                      morph_names=list(res.rig.names) + list(res.combo_names), name="face")
         if args.png:
-            from rigkit.viz.face import plot_face_rig
+            from rigkit.viz.face import plot_face_rig  # deferred with the pipeline, see above
 
             plot_face_rig(args.png, res.rig.neutral, mesh.F, res.prior_deltas, res.rig.deltas, res.rig.names)
     finally:
         prog.close()
     stats = res.to_dict()
-    stats["times_s"] = dict(prog.times, **{"pipeline." + k: v for k, v in res.times.items()})
-    stats["glb"] = glb
+    stats["glb"] = str(glb)
     if args.json:
         write_json(args.json, stats)
     if not args.quiet:
@@ -135,28 +125,3 @@ def run(args) -> int:
               f"fit residual {r[0]:.4g} -> {r[-1]:.4g} (RMS) in {res.iterations_run} iterations; wrote {out}")
     return 0
 
-
-class _Stages:
-    """Shows the pipeline's current stage on the command's progress bar."""
-
-    def __init__(self, prog):
-        self.prog = prog
-
-    def stage(self, name):
-        from contextlib import nullcontext
-
-        self.prog.bar.set_postfix_str(name)
-        return nullcontext()
-
-
-def _write_glb(path, mesh, res):
-    import numpy as np
-
-    try:
-        from rigkit.io.gltf import write_glb
-    except ImportError:  # pragma: no cover - the glTF module ships with rigkit
-        return None
-    deltas = np.concatenate([res.rig.deltas, res.combo_deltas]) if len(res.combo_names) else res.rig.deltas
-    write_glb(path, mesh.with_vertices(res.rig.neutral), morph_deltas=deltas,
-              morph_names=list(res.rig.names) + list(res.combo_names), name="face")
-    return str(path)

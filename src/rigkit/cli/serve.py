@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import socket
+
 from rigkit.cli.common import add_parser
+from rigkit.core.errors import InputError
+from rigkit.web import STATIC_DIR
 
 
 def register(sub):
@@ -20,13 +24,10 @@ def register(sub):
 
 
 def run(args) -> int:
-    import socket
-
+    # Deferred imports: uvicorn and starlette are the optional [web] extra, and load only when the studio starts
     import uvicorn
 
-    from rigkit.core.errors import InputError
-    from rigkit.web import STATIC_DIR
-    from rigkit.web.server import create_app
+    from rigkit.web.server import create_app  # deferred, see above
 
     if not 0 <= args.port <= 65535:
         raise InputError(f"port must be in 0..65535, got {args.port}", "--port")

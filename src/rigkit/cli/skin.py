@@ -6,6 +6,9 @@ import time
 from pathlib import Path
 
 from rigkit.cli.common import Progress, add_parser, write_json
+from rigkit.core.errors import InputError
+from rigkit.core.rig import Rig
+from rigkit.io import read_mesh, read_tgf, write_dmat, write_mesh
 
 
 def register(sub):
@@ -13,17 +16,20 @@ def register(sub):
         sub,
         "skin",
         "Compute skinning weights (BBW or bone heat) and export a skinned GLB.",
-        "rigkit skin examples/creature.obj examples/creature.tgf -o out/creature.glb --method heat "
+        "rigkit skin examples/creature.obj examples/creature.tgf -o out/creature.glb --skinning heat "
         "--pose examples/creature-pose.dmat --posed-out out/posed.obj --png out/creature.png --json out/stats.json",
     )
     p.add_argument("mesh", help="closed triangle mesh (OBJ, OFF, PLY, STL, MEDIT .mesh)")
     p.add_argument("rig", help="skeleton (libigl TGF)")
     p.add_argument("-o", "--output", required=True, help="skinned glTF binary (.glb) to write")
-    p.add_argument("--method", choices=("bbw", "heat"), default="bbw", help="weights (default: bbw)")
+    # --method: the flag's earlier name, still accepted (scripts and batch manifests use it)
+    p.add_argument("--skinning", "--method", dest="method", choices=("bbw", "heat"), default="bbw",
+                   help="weights method (default: bbw); --method is the same flag")
     p.add_argument("--weights-out", metavar="W.dmat", help="also write the weights as DMAT")
     p.add_argument("--pose", metavar="POSE.dmat", help="per-bone quaternions (x y z w), libigl layout")
     p.add_argument("--posed-out", metavar="POSED.obj", help="write the posed mesh (needs --pose)")
-    p.add_argument("--skinning", choices=("lbs", "dqs"), default="dqs", help="posing method (default: dqs)")
+    p.add_argument("--deformer", choices=("lbs", "dqs"), default="dqs",
+                   help="posing: linear blend or dual quaternion skinning (default: dqs)")
     p.add_argument("--png", metavar="FIG.png", help="figure: mesh coloured by dominant bone, skeleton over it")
     p.add_argument("--bone", type=int, help="in the figure, show this bone's weight instead")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
@@ -33,49 +39,55 @@ def register(sub):
 
 
 def run(args) -> int:
-    from rigkit.core.errors import InputError
-    from rigkit.core.rig import Rig
-    from rigkit.io import read_mesh, read_tgf, write_dmat, write_mesh
-    from rigkit.io.gltf import write_glb
-    from rigkit.skinning.deform import forward_kinematics, lbs, dqs, posed_joints, read_pose
-    from rigkit.skinning.weights import compute_weights
+    # Deferred imports: the skinning methods (scipy, libigl, TetGen) and the glTF writer (pygltflib, scipy.spatial)
+    # load only when the command runs: with every system imported at module level `rigkit --help` takes 0.95 s,
+    # not 0.3 s
+    from rigkit.io.gltf import write_glb  # deferred, see above
+    from rigkit.skinning import (  # deferred, see above
+        compute_weights,
+        dqs,
+        forward_kinematics,
+        lbs,
+        posed_joints,
+        read_pose,
+    )
 
     if Path(args.output).suffix.lower() != ".glb":
         raise InputError("output must be a .glb file", args.output)
     if args.posed_out and not args.pose:
         raise InputError("--posed-out needs --pose", "--posed-out")
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers must be at least 1, got {args.workers}", "--workers")
     t0 = time.perf_counter()
-    stages = ["read", "weights", "export"] + (["pose"] if args.pose else []) + (["figure"] if args.png else [])
-    prog = Progress(stages, args.quiet, desc="skin")
+    steps = ["read", "weights", "export"] + (["pose"] if args.pose else []) + (["figure"] if args.png else [])
+    prog = Progress(steps, args.quiet, desc="skin")
     try:
-        with prog.stage("read"):
+        with prog.step("read"):
             mesh = read_mesh(args.mesh)
             skel = read_tgf(args.rig)
             quats = read_pose(args.pose, skel.n_bones) if args.pose else None
             if args.bone is not None and not 0 <= args.bone < skel.n_bones:
                 raise InputError(f"bone {args.bone} out of range 0..{skel.n_bones - 1}", "--bone")
-        with prog.stage("weights"):
-            if args.workers is not None and args.workers < 1:
-                raise InputError(f"--workers must be at least 1, got {args.workers}", "--workers")
+        with prog.step("weights"):
             extra = {"workers": args.workers} if args.method == "bbw" and args.workers is not None else {}
-            res = compute_weights(mesh, skel, method=args.method, progress=prog.bar.set_postfix_str, **extra)
+            res = compute_weights(mesh, skel, method=args.method, progress=prog, **extra)
         rig = Rig(mesh, skel, res.W)
-        with prog.stage("export"):
+        with prog.step("export"):
             write_glb(args.output, mesh, skeleton=skel, W=rig.W)
             if args.weights_out:
                 write_dmat(args.weights_out, rig.W)
         posed = None
         if quats is not None:
-            with prog.stage("pose"):
+            with prog.step("pose"):
                 R, T = forward_kinematics(skel, quats)
-                V2 = (dqs if args.skinning == "dqs" else lbs)(mesh.V, rig.W, R, T)
+                V2 = (dqs if args.deformer == "dqs" else lbs)(mesh.V, rig.W, R, T)
                 posed = (V2, posed_joints(skel, R, T))
                 if args.posed_out:
                     write_mesh(args.posed_out, mesh, V=V2)
         if args.png:
-            from rigkit.viz.rig import plot_rig
+            from rigkit.viz.rig import plot_rig  # deferred with the skinning methods, see above
 
-            with prog.stage("figure"):
+            with prog.step("figure"):
                 plot_rig(args.png, mesh.V, mesh.F, rig.W, skel.C, skel.tree.BE, bone=args.bone, posed=posed,
                          title=f"{Path(args.mesh).name}: {args.method} weights")
     finally:
@@ -88,7 +100,6 @@ def run(args) -> int:
         "bones": skel.n_bones,
         **res.to_dict(),
         "time_total_s": time.perf_counter() - t0,
-        "stage_times_s": prog.times,
     }
     if args.json:
         write_json(args.json, stats)

@@ -7,7 +7,9 @@ from functools import cached_property
 
 import numpy as np
 
+from rigkit.core import topology
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import face_areas
 
 #: A triangle whose area is below this fraction of the squared bounding-box
 #: diagonal counts as degenerate.
@@ -71,7 +73,26 @@ class Mesh:
     out-of-range indices, triangles with a repeated vertex, zero-area and
     duplicate triangles. Edge-manifoldness and closedness are *reported*
     (``is_edge_manifold``, ``is_closed``); algorithms that need them call
-    :meth:`require_closed_manifold`.
+    :meth:`require_closed_manifold`. The combinatorics come from
+    :mod:`rigkit.core.topology`, computed once per mesh.
+
+    Examples
+    --------
+    A closed tetrahedron, and the same without one face:
+
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> m = Mesh(V, F)
+    >>> m.n_vertices, m.n_faces, len(m.edges), m.euler_characteristic
+    (4, 4, 6, 2)
+    >>> m.is_closed, m.is_edge_manifold
+    (True, True)
+    >>> Mesh(V, F[:3]).boundary_edges.tolist()
+    [[1, 2], [1, 3], [2, 3]]
+    >>> Mesh(V, [[0, 1, 1]], source="bad.obj")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: bad.obj: face 0 repeats a vertex (degenerate)
     """
 
     V: np.ndarray
@@ -90,9 +111,7 @@ class Mesh:
             raise InputError(f"face {int(np.argmax(rep))} repeats a vertex (degenerate)", src)
         if self.check_degenerate:
             diag2 = float(np.sum((V.max(0) - V.min(0)) ** 2)) or 1.0
-            area = 0.5 * np.linalg.norm(
-                np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1
-            )
+            area = face_areas(V, F)
             zero = area <= DEGENERATE_AREA * diag2
             if zero.any():
                 raise InputError(
@@ -115,62 +134,65 @@ class Mesh:
     # ----------------------------------------------------------------- sizes
     @property
     def n_vertices(self) -> int:
+        """Number of vertices ``n``."""
         return int(self.V.shape[0])
 
     @property
     def n_faces(self) -> int:
+        """Number of triangles ``m``."""
         return int(self.F.shape[0])
 
     # -------------------------------------------------------------- topology
     @cached_property
-    def _edge_data(self):
-        F = self.F
-        he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])  # half-edges
-        key = np.sort(he, axis=1)
-        E, inv, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
-        return E, inv.ravel(), counts
-
-    @property
     def edges(self) -> np.ndarray:
-        """Unique undirected edges (e, 2), sorted."""
-        return self._edge_data[0]
+        """Unique undirected edges (e, 2), ``a < b``, sorted (:func:`rigkit.core.topology.edges`)."""
+        E = topology.edges(self.F)
+        E.setflags(write=False)
+        return E
 
-    @property
+    @cached_property
     def edge_face_counts(self) -> np.ndarray:
-        return self._edge_data[2]
+        """Faces per edge (e,), aligned with :attr:`edges` (:func:`rigkit.core.topology.edge_face_counts`)."""
+        c = topology.edge_face_counts(self.F)
+        c.setflags(write=False)
+        return c
 
     @property
     def boundary_edges(self) -> np.ndarray:
-        E, _, c = self._edge_data
-        return E[c == 1]
+        """Edges (k, 2) with one face."""
+        return self.edges[self.edge_face_counts == 1]
 
     @property
     def nonmanifold_edges(self) -> np.ndarray:
-        E, _, c = self._edge_data
-        return E[c > 2]
+        """Edges (k, 2) with more than two faces."""
+        return self.edges[self.edge_face_counts > 2]
+
+    @cached_property
+    def is_consistently_oriented(self) -> bool:
+        """No directed edge is used by two faces (:func:`rigkit.core.topology.is_consistently_oriented`)."""
+        return topology.is_consistently_oriented(self.F)
 
     @property
     def is_edge_manifold(self) -> bool:
-        return bool((self._edge_data[2] <= 2).all()) and self._consistently_oriented
-
-    @cached_property
-    def _consistently_oriented(self) -> bool:
-        F = self.F
-        he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-        _, c = np.unique(he, axis=0, return_counts=True)
-        return bool((c == 1).all())
+        """At most two faces per edge, and consistently oriented."""
+        return bool((self.edge_face_counts <= 2).all()) and self.is_consistently_oriented
 
     @property
     def is_closed(self) -> bool:
-        return bool((self._edge_data[2] == 2).all())
+        """Every edge has exactly two faces."""
+        return bool((self.edge_face_counts == 2).all())
 
     @property
     def euler_characteristic(self) -> int:
+        """``V - E + F`` over the vertices used by faces."""
         used = np.unique(self.F).size
         return int(used - self.edges.shape[0] + self.n_faces)
 
     def require_closed_manifold(self, what: str) -> None:
-        """Raise :class:`InputError` unless the mesh is closed and edge-manifold."""
+        """Raise :class:`InputError` unless the mesh is closed, edge-manifold and consistently oriented.
+
+        ``what`` names the algorithm in the message (``"BBW needs a closed mesh; ..."``).
+        """
         nm = self.nonmanifold_edges
         if len(nm):
             a, b = nm[0]
@@ -179,7 +201,7 @@ class Mesh:
                 f"(first: vertices {a}-{b})",
                 self.source,
             )
-        if not self._consistently_oriented:
+        if not self.is_consistently_oriented:
             raise InputError(f"{what} needs consistently oriented faces; some edges are used twice in the same direction", self.source)
         be = self.boundary_edges
         if len(be):
@@ -193,20 +215,24 @@ class Mesh:
     # -------------------------------------------------------------- geometry
     @cached_property
     def face_normals_unnormalised(self) -> np.ndarray:
+        """Face normals (m, 3) of length twice the face area."""
         V, F = self.V, self.F
         return np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
 
     @property
     def face_areas(self) -> np.ndarray:
+        """Triangle areas (m,)."""
         return 0.5 * np.linalg.norm(self.face_normals_unnormalised, axis=1)
 
     @property
     def face_normals(self) -> np.ndarray:
+        """Unit face normals (m, 3)."""
         N = self.face_normals_unnormalised
         return N / np.linalg.norm(N, axis=1, keepdims=True)
 
     @property
     def bbox_diagonal(self) -> float:
+        """Length of the bounding box's diagonal."""
         return float(np.linalg.norm(self.V.max(0) - self.V.min(0)))
 
     def with_vertices(self, V) -> "Mesh":

@@ -1,16 +1,41 @@
-"""Discrete differential operators, assembled in one shot from index arrays."""
+"""Discrete differential operators on triangle meshes, assembled in one shot from index arrays.
+
+Sign and scaling follow libigl: :func:`cotmatrix` is negative semi-definite,
+:func:`massmatrix` is the lumped (barycentric) mass. The examples use the unit
+right triangle ``V = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]``, ``F = [[0, 1, 2]]``.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
 
+from rigkit.core.geometry import face_areas
+from rigkit.core.params import ParamError
+
 
 def cotangent_weights(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     """Half cotangents of the angle opposite each face edge.
 
-    Returns (m, 3): column ``k`` is for the edge opposite corner ``k``
-    (edge ``F[:, k+1] - F[:, k+2]``).
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    (m, 3) float array
+        Column ``k`` is ``cot(angle at corner k) / 2``, the weight of the edge
+        opposite corner ``k`` (edge ``F[:, k+1] - F[:, k+2]``). A zero-area
+        face gives huge, finite values.
+
+    Examples
+    --------
+    The right angle at corner 0 has cotangent 0, the two 45 degree angles 1:
+
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    >>> (np.round(cotangent_weights(V, np.array([[0, 1, 2]])), 12) + 0.0).tolist()
+    [[0.0, 0.5, 0.5]]
     """
     a = V[F[:, 1]] - V[F[:, 2]]  # opposite corner 0
     b = V[F[:, 2]] - V[F[:, 0]]  # opposite corner 1
@@ -24,9 +49,25 @@ def cotangent_weights(V: np.ndarray, F: np.ndarray) -> np.ndarray:
 
 
 def cotmatrix(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
-    """Cotangent Laplacian ``L`` (negative semi-definite, rows sum to 0), as libigl.
+    """Cotangent Laplacian, as libigl's ``cotmatrix``.
 
-    ``L[i, j] = (cot a_ij + cot b_ij) / 2`` for an edge ``ij``.
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    L : (n, n) scipy.sparse.csr_matrix
+        ``L[i, j] = (cot a_ij + cot b_ij) / 2`` for an edge ``ij`` (``a_ij``,
+        ``b_ij`` the angles opposite it) and ``L[i, i] = -sum_j L[i, j]``:
+        symmetric, negative semi-definite, rows sum to 0.
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    >>> np.round(cotmatrix(V, np.array([[0, 1, 2]])).toarray(), 12).tolist()
+    [[-1.0, 0.5, 0.5], [0.5, -0.5, 0.0], [0.5, 0.0, -0.5]]
     """
     n = V.shape[0]
     C = cotangent_weights(V, F)
@@ -40,31 +81,57 @@ def cotmatrix(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
 
 
 def massmatrix(V: np.ndarray, F: np.ndarray, kind: str = "barycentric") -> sp.dia_matrix:
-    """Lumped mass matrix: one third of the incident face areas per vertex."""
+    """Lumped mass matrix: one third of the incident face areas per vertex.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    kind : {"barycentric"}
+        The only lumping implemented (libigl's ``MASSMATRIX_TYPE_BARYCENTRIC``).
+
+    Returns
+    -------
+    M : (n, n) scipy.sparse.dia_matrix
+        Diagonal; its trace is the surface area. A vertex on no face gets 0.
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])
+    >>> np.round(massmatrix(V, np.array([[0, 1, 2]])).diagonal(), 12).tolist()
+    [0.166666666667, 0.166666666667, 0.166666666667, 0.0]
+    """
     if kind != "barycentric":
-        raise ValueError(f"unknown mass matrix kind {kind!r}")
+        raise ParamError("kind", f"unknown mass matrix kind {kind!r}; only 'barycentric'")
     n = V.shape[0]
-    area = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
+    area = face_areas(V, F)
     m = np.bincount(F.ravel(), weights=np.repeat(area / 3.0, 3), minlength=n)
     return sp.diags(m)
 
 
 def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Area-weighted unit vertex normals (zero where undefined)."""
+    """Area-weighted unit vertex normals.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+        Triangles, counter-clockwise seen from the side the normals point to.
+
+    Returns
+    -------
+    (n, 3) float array
+        The normalised sum of the unnormalised normals of the faces around
+        each vertex (zero where that sum is zero, e.g. a vertex on no face).
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])
+    >>> vertex_normals(V, np.array([[0, 1, 2]])).tolist()
+    [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]]
+    """
     FN = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     idx = F.ravel()
     N = np.stack([np.bincount(idx, weights=np.repeat(FN[:, k], 3), minlength=len(V)) for k in range(3)], axis=1)
     norm = np.linalg.norm(N, axis=1, keepdims=True)
     return np.divide(N, norm, out=np.zeros_like(N), where=norm > 0)
-
-
-def winding_number(V: np.ndarray, F: np.ndarray, Q: np.ndarray) -> np.ndarray:
-    """Generalised winding number of points ``Q`` w.r.t. the closed surface ``(V, F)``."""
-    import igl
-
-    Q = np.ascontiguousarray(np.atleast_2d(Q), dtype=np.float64)
-    if Q.shape[0] == 0:
-        return np.zeros(0)
-    return np.asarray(
-        igl.winding_number(np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64), Q)
-    ).ravel()

@@ -27,7 +27,18 @@ _SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "M
 
 
 def available_cpus() -> int:
-    """CPUs this process may run on."""
+    """CPUs this process may run on (its affinity mask where the OS has one).
+
+    Returns
+    -------
+    int
+        At least 1.
+
+    Examples
+    --------
+    >>> available_cpus() >= 1
+    True
+    """
     if hasattr(os, "sched_getaffinity"):
         return max(1, len(os.sched_getaffinity(0)))
     return os.cpu_count() or 1
@@ -56,7 +67,13 @@ def _recv(stream):
 
 
 class WorkerError(RuntimeError):
-    """A worker process died (e.g. killed for memory) before finishing its task."""
+    """A worker process died (e.g. killed for memory) before finishing its task.
+
+    Examples
+    --------
+    >>> issubclass(WorkerError, RuntimeError)
+    True
+    """
 
 
 def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> list:
@@ -80,6 +97,13 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
         The first exception ``fn`` raised in a worker, re-raised here.
     WorkerError
         If a worker process died.
+
+    Examples
+    --------
+    With one worker everything runs in this process (any callable works):
+
+    >>> process_map(divmod, 7, [2, 3], workers=1)
+    [(3, 1), (2, 1)]
     """
     items = list(items)
     workers = min(available_cpus() if workers is None else int(workers), len(items))

@@ -54,6 +54,18 @@ def _type_name(tp) -> str:
 
 
 def field_types(cls) -> dict:
+    """The init fields of the dataclass ``cls`` and their resolved annotations.
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @dataclass
+    ... class Opts:
+    ...     scale: float = 1.0
+    ...     name: str = "a"
+    >>> field_types(Opts)
+    {'scale': <class 'float'>, 'name': <class 'str'>}
+    """
     try:
         hints = typing.get_type_hints(cls)
     except Exception:  # noqa: BLE001 - unresolvable annotations: fall back to the raw ones
@@ -62,11 +74,33 @@ def field_types(cls) -> dict:
 
 
 def valid_keys(cls) -> str:
+    """The fields of the dataclass ``cls`` with their types, for error messages.
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @dataclass
+    ... class Opts:
+    ...     scale: float = 1.0
+    ...     iterations: int = 2
+    >>> valid_keys(Opts)
+    'scale (float), iterations (int)'
+    """
     return ", ".join(f"{k} ({_type_name(t)})" for k, t in field_types(cls).items())
 
 
 def coerce(value, tp, key, source, cls):
-    """Return ``value`` converted to ``tp`` or raise InputError."""
+    """Return ``value`` converted to the annotation ``tp`` or raise InputError.
+
+    ``key``, ``source`` and the dataclass ``cls`` only name the setting in
+    the error. An ``int`` is accepted for a ``float``, never a ``bool`` for a
+    number; lists become tuples where ``tp`` says so.
+
+    Examples
+    --------
+    >>> coerce(2, float, "scale", None, None), coerce([1, 2], tuple[int, int], "size", None, None)
+    (2.0, (1, 2))
+    """
 
     def fail():
         raise InputError(

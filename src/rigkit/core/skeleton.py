@@ -31,6 +31,14 @@ class SkeletonTree:
         reaching their start joint) so every bone can be posed.
     root_joints : (r,) int array
         One root joint per connected component.
+
+    Examples
+    --------
+    A chain 0-1-2 given with its second bone reversed:
+
+    >>> t = Skeleton([[0.0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1], [2, 1]]).tree
+    >>> t.BE.tolist(), t.P.tolist(), t.flipped.tolist(), t.root_joints.tolist()
+    ([[0, 1], [1, 2]], [-1, 0], [False, True], [0])
     """
 
     BE: np.ndarray
@@ -60,6 +68,23 @@ class Skeleton:
     Notes
     -----
     Joints not on any bone are *point handles* (libigl's TGF convention).
+    Construction raises :class:`InputError` for non-finite joints, bones
+    naming missing joints, bones joining a joint to itself and zero-length
+    bones.
+
+    Examples
+    --------
+    Two bones and a point handle (joint 3):
+
+    >>> sk = Skeleton([[0.0, 0, 0], [1, 0, 0], [1, 2, 0], [5, 5, 5]], [[0, 1], [1, 2]])
+    >>> sk.n_joints, sk.n_bones, sk.names, sk.point_handles.tolist()
+    (4, 2, ('bone0', 'bone1'), [3])
+    >>> sk.bone_lengths.tolist()
+    [1.0, 2.0]
+    >>> Skeleton([[0.0, 0, 0]], [[0, 1]], source="rig.tgf")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: rig.tgf: bone 0 names joint 1, but there are only 1 joints
     """
 
     C: np.ndarray
@@ -107,10 +132,12 @@ class Skeleton:
 
     @property
     def n_joints(self) -> int:
+        """Number of joints ``j``."""
         return int(self.C.shape[0])
 
     @property
     def n_bones(self) -> int:
+        """Number of bones ``b``."""
         return int(self.BE.shape[0])
 
     @property
@@ -122,11 +149,8 @@ class Skeleton:
 
     @property
     def bone_lengths(self) -> np.ndarray:
+        """Bone lengths (b,)."""
         return np.linalg.norm(self.C[self.BE[:, 1]] - self.C[self.BE[:, 0]], axis=1)
-
-    def transformed(self, scale: float, offset) -> "Skeleton":
-        """Joints mapped by ``x -> scale * (x - offset)``."""
-        return Skeleton(scale * (self.C - np.asarray(offset)), self.BE, self.names, self.source)
 
     @cached_property
     def tree(self) -> SkeletonTree:
@@ -185,18 +209,34 @@ class Skeleton:
             root_joints=np.asarray(roots, dtype=np.int64),
         )
 
-    def sample_bones(self, spacing: float) -> tuple[np.ndarray, np.ndarray]:
-        """Points along every bone at most ``spacing`` apart, endpoints included.
+    def sample_bones(self, segments) -> tuple[np.ndarray, np.ndarray]:
+        """Interior points dividing every bone into equal segments.
+
+        Parameters
+        ----------
+        segments : int or (b,) int array
+            Segments per bone (at least 1); bone ``j`` gets the
+            ``segments[j] - 1`` points at ``t = i / segments[j]``,
+            ``i = 1 .. segments[j] - 1``, of ``C[BE[j, 0]] + t (C[BE[j, 1]] - C[BE[j, 0]])``.
+            The joints themselves are not included.
 
         Returns
         -------
         points : (k, 3) float array
+            Bone by bone, from the bone's first joint to its second.
         bone : (k,) int array
-            The bone each point lies on (a joint shared by several bones is
-            listed once per bone).
+            The bone each point lies on.
+
+        Examples
+        --------
+        >>> sk = Skeleton([[0.0, 0, 0], [4, 0, 0], [4, 2, 0]], [[0, 1], [1, 2]])
+        >>> P, bone = sk.sample_bones([4, 2])
+        >>> P.tolist(), bone.tolist()
+        ([[1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [3.0, 0.0, 0.0], [4.0, 1.0, 0.0]], [0, 0, 0, 1])
         """
-        n = np.maximum(np.ceil(self.bone_lengths / spacing).astype(int), 1)
-        t = np.concatenate([np.linspace(0.0, 1.0, k + 1) for k in n])
-        bone = np.repeat(np.arange(self.n_bones), n + 1)
-        a, c = self.C[self.BE[bone, 0]], self.C[self.BE[bone, 1]]
-        return a + t[:, None] * (c - a), bone
+        n = np.broadcast_to(np.asarray(segments, dtype=np.int64), (self.n_bones,))
+        if (n < 1).any():
+            raise InputError(f"bone {int(np.argmax(n < 1))} needs at least 1 segment, got {int(n.min())}", "segments")
+        t = np.concatenate([np.arange(1, k) / k for k in n] + [np.zeros(0)])
+        bone = np.repeat(np.arange(self.n_bones), n - 1)
+        return self.C[self.BE[bone, 0]] + t[:, None] * (self.C[self.BE[bone, 1]] - self.C[self.BE[bone, 0]]), bone

@@ -1,7 +1,12 @@
-"""Rotations as unit quaternions ``(x, y, z, w)`` (libigl's order) and rigid transforms.
+"""Rotations as unit quaternions ``(x, y, z, w)`` (libigl's order), and rigid transforms as dual quaternions.
 
 Every module that rotates (posing, sketch editing, the web studio, glTF) uses
 these; none keeps its own copy.
+
+A rigid transform ``x -> R x + t`` is the unit dual quaternion
+``q0 + eps qe`` with ``q0`` the rotation's quaternion and
+``qe = (t, 0) q0 / 2`` (Kavan et al. 2007); :func:`dual_quat_from_rigid` and
+:func:`dual_quat_to_rigid` convert between the two.
 """
 
 from __future__ import annotations
@@ -12,7 +17,30 @@ from rigkit.core.errors import InputError
 
 
 def quat_normalize(Q, source=None) -> np.ndarray:
-    """Unit quaternions ``(x, y, z, w)``; zero or non-finite ones are an error."""
+    """Unit quaternions; zero or non-finite ones are an error.
+
+    Parameters
+    ----------
+    Q : (b, 4) float array
+        Quaternions ``(x, y, z, w)``, of any non-zero length.
+    source : str, optional
+        File or argument named in errors.
+
+    Returns
+    -------
+    (b, 4) float array
+        ``Q`` divided by the row norms.
+
+    Raises
+    ------
+    InputError
+        Wrong shape, NaN or infinite values, or a zero quaternion.
+
+    Examples
+    --------
+    >>> quat_normalize([[0.0, 0, 0, 2], [0, 3, 0, 4]]).tolist()
+    [[0.0, 0.0, 0.0, 1.0], [0.0, 0.6, 0.0, 0.8]]
+    """
     Q = np.asarray(Q, dtype=np.float64)
     if Q.ndim != 2 or Q.shape[1] != 4:
         raise InputError(f"quaternions must be (b, 4), got {Q.shape}", source)
@@ -25,7 +53,25 @@ def quat_normalize(Q, source=None) -> np.ndarray:
 
 
 def quat_to_matrix(Q) -> np.ndarray:
-    """Rotation matrices (b, 3, 3) of unit quaternions ``(x, y, z, w)``."""
+    """Rotation matrices of unit quaternions.
+
+    Parameters
+    ----------
+    Q : (..., 4) float array
+        Unit quaternions ``(x, y, z, w)``.
+
+    Returns
+    -------
+    (..., 3, 3) float array
+
+    Examples
+    --------
+    A quarter turn about z maps x to y:
+
+    >>> R = quat_to_matrix(axis_angle_quat([0, 0, 1], np.pi / 2))
+    >>> np.round(R @ [1, 0, 0], 12).tolist()
+    [0.0, 1.0, 0.0]
+    """
     x, y, z, w = np.moveaxis(np.asarray(Q, dtype=np.float64), -1, 0)
     return np.stack(
         [
@@ -38,7 +84,30 @@ def quat_to_matrix(Q) -> np.ndarray:
 
 
 def matrix_to_quat(R) -> np.ndarray:
-    """Unit quaternions ``(x, y, z, w)`` of rotation matrices (b, 3, 3) (Shepperd's method)."""
+    """Unit quaternions of rotation matrices (Shepperd's method).
+
+    Parameters
+    ----------
+    R : (..., 3, 3) float array
+        Rotation matrices.
+
+    Returns
+    -------
+    (..., 4) float array
+        Unit quaternions ``(x, y, z, w)``; of the two, ``q`` and ``-q``, the one
+        whose largest component is positive.
+
+    Notes
+    -----
+    The component with the largest square (``4 w^2 = 1 + tr R`` and three
+    similar expressions) is taken from the diagonal and the others from the
+    off-diagonal entries, so no square root of a small number is taken.
+
+    Examples
+    --------
+    >>> np.round(matrix_to_quat(np.diag([-1.0, -1, 1])), 12).tolist()  # half turn about z
+    [0.0, 0.0, 1.0, 0.0]
+    """
     R = np.asarray(R, dtype=np.float64)
     tr = np.trace(R, axis1=-2, axis2=-1)
     diag = np.diagonal(R, axis1=-2, axis2=-1)
@@ -60,9 +129,27 @@ def matrix_to_quat(R) -> np.ndarray:
 
 
 def quat_mul(a, b) -> np.ndarray:
-    """Hamilton product of quaternions ``(x, y, z, w)`` (broadcasting)."""
-    ax, ay, az, aw = np.moveaxis(a, -1, 0)
-    bx, by, bz, bw = np.moveaxis(b, -1, 0)
+    """Hamilton product ``a b`` of quaternions (broadcasting).
+
+    Parameters
+    ----------
+    a, b : (..., 4) float arrays
+        Quaternions ``(x, y, z, w)``.
+
+    Returns
+    -------
+    (..., 4) float array
+        The rotation ``b`` followed by ``a``, for unit quaternions.
+
+    Examples
+    --------
+    ``i j = k``:
+
+    >>> quat_mul([1.0, 0, 0, 0], [0.0, 1, 0, 0]).tolist()
+    [0.0, 0.0, 1.0, 0.0]
+    """
+    ax, ay, az, aw = np.moveaxis(np.asarray(a), -1, 0)
+    bx, by, bz, bw = np.moveaxis(np.asarray(b), -1, 0)
     return np.stack(
         [
             aw * bx + ax * bw + ay * bz - az * by,
@@ -74,9 +161,106 @@ def quat_mul(a, b) -> np.ndarray:
     )
 
 
+def quat_conj(Q) -> np.ndarray:
+    """Conjugate quaternions ``(-x, -y, -z, w)``: the inverse rotation of a unit quaternion.
+
+    Parameters
+    ----------
+    Q : (..., 4) float array
+
+    Returns
+    -------
+    (..., 4) float array
+
+    Examples
+    --------
+    >>> q = axis_angle_quat([0, 1, 0], 0.3)
+    >>> np.allclose(quat_mul(q, quat_conj(q)), [0, 0, 0, 1])
+    True
+    """
+    return np.asarray(Q, dtype=np.float64) * np.array([-1.0, -1.0, -1.0, 1.0])
+
+
 def axis_angle_quat(axis, angle) -> np.ndarray:
-    """Quaternion ``(x, y, z, w)`` rotating by ``angle`` radians about ``axis``."""
+    """Quaternion rotating by ``angle`` radians about ``axis`` (right-handed).
+
+    Parameters
+    ----------
+    axis : (..., 3) float array
+        Rotation axes, of any non-zero length.
+    angle : float or (...,) float array
+        Angles in radians.
+
+    Returns
+    -------
+    (..., 4) float array
+        ``(sin(angle/2) axis/|axis|, cos(angle/2))``.
+
+    Examples
+    --------
+    >>> np.round(axis_angle_quat([0, 0, 2], np.pi), 12).tolist()
+    [0.0, 0.0, 1.0, 0.0]
+    """
     axis = np.asarray(axis, dtype=np.float64)
     axis = axis / np.linalg.norm(axis, axis=-1, keepdims=True)
     half = 0.5 * np.asarray(angle, dtype=np.float64)
     return np.concatenate([axis * np.sin(half)[..., None], np.cos(half)[..., None]], -1)
+
+
+def dual_quat_from_rigid(R, T) -> tuple[np.ndarray, np.ndarray]:
+    """Unit dual quaternions of rigid transforms ``x -> R x + T``.
+
+    Parameters
+    ----------
+    R : (b, 3, 3) float array
+        Rotations.
+    T : (b, 3) float array
+        Translations.
+
+    Returns
+    -------
+    q0 : (b, 4) float array
+        Real parts: the rotations' unit quaternions (:func:`matrix_to_quat`).
+    qe : (b, 4) float array
+        Dual parts ``(T, 0) q0 / 2``.
+
+    Examples
+    --------
+    A pure translation has the identity as real part:
+
+    >>> q0, qe = dual_quat_from_rigid(np.eye(3)[None], [[2.0, 0, 0]])
+    >>> q0.tolist(), qe.tolist()
+    ([[0.0, 0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0, 0.0]])
+    """
+    q0 = matrix_to_quat(R)
+    T = np.asarray(T, dtype=np.float64)
+    t = np.concatenate([T, np.zeros((len(T), 1))], axis=1)
+    return q0, 0.5 * quat_mul(t, q0)
+
+
+def dual_quat_to_rigid(q0, qe) -> tuple[np.ndarray, np.ndarray]:
+    """Rigid transforms ``x -> R x + t`` of unit dual quaternions ``q0 + eps qe``.
+
+    Parameters
+    ----------
+    q0 : (n, 4) float array
+        Real parts, unit length.
+    qe : (n, 4) float array
+        Dual parts.
+
+    Returns
+    -------
+    R : (n, 3, 3) float array
+    t : (n, 3) float array
+        ``2 qe conj(q0)`` (its vector part).
+
+    Examples
+    --------
+    The inverse of :func:`dual_quat_from_rigid`:
+
+    >>> R = quat_to_matrix(axis_angle_quat([1, 2, 3], 0.7))[None]
+    >>> R2, t2 = dual_quat_to_rigid(*dual_quat_from_rigid(R, [[1.0, -2, 0.5]]))
+    >>> np.allclose(R2, R), np.allclose(t2, [[1, -2, 0.5]])
+    (True, True)
+    """
+    return quat_to_matrix(q0), 2.0 * quat_mul(qe, quat_conj(q0))[:, :3]

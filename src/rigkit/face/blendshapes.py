@@ -109,3 +109,23 @@ class BlendshapeRig:
                  polygons=self.polygons, face_polygon=self.face_polygon, source=self.source)
         d.update(kw)
         return BlendshapeRig(**d)
+
+
+@dataclass(frozen=True, eq=False)
+class GenericModel:
+    """A generic blendshape rig with what a new actor is made from: identity modes and a rigid mask.
+
+    Parameters
+    ----------
+    rig : BlendshapeRig
+        The generic neutral and expression blendshapes.
+    identity_deltas : (d, n, 3) float array
+        Identity modes: offsets of the neutral that change who the face is
+        (ICT-FaceKit's modes are 1-sigma offsets of its population).
+    rigid : int array
+        Vertices no expression moves (used to align scans).
+    """
+
+    rig: BlendshapeRig
+    identity_deltas: np.ndarray
+    rigid: np.ndarray

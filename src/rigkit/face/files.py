@@ -19,6 +19,8 @@ combos
     JSON ``{"comboName": ["shapeA", "shapeB", ...], ...}``.
 keep
     Blendshape names not to optimise: a JSON list or a text file with one name per line.
+ICT-FaceKit skin (``ict_skin_blendshapes.npz``)
+    The generic model of the benchmarks and tests, see :func:`load_ict`.
 """
 
 from __future__ import annotations
@@ -29,14 +31,10 @@ from pathlib import Path
 import numpy as np
 
 from rigkit.core.errors import InputError
-from rigkit.face.blendshapes import BlendshapeRig
-from rigkit.io._text import read_text
-
-
-def _read_obj(path):
-    from rigkit.io import read_mesh
-
-    return read_mesh(path)
+from rigkit.core.topology import fan_triangulate
+from rigkit.face.blendshapes import BlendshapeRig, GenericModel
+from rigkit.io import read_mesh
+from rigkit.io.text import read_text
 
 
 def _same_topology(mesh, ref, path):
@@ -61,12 +59,12 @@ def read_generic_dir(folder, combo_names=()) -> tuple[BlendshapeRig, dict]:
     neutral_path = Path(folder) / "neutral.obj"
     if not neutral_path.is_file():
         raise InputError("no neutral.obj in the generic folder", folder)
-    ref = _read_obj(neutral_path)
+    ref = read_mesh(neutral_path)
     names, deltas, combos = [], [], {}
     for p in files:
         if p.name == "neutral.obj":
             continue
-        m = _read_obj(p)
+        m = read_mesh(p)
         _same_topology(m, ref, p)
         if p.stem in combo_names:
             combos[p.stem] = m.V
@@ -81,7 +79,7 @@ def read_generic_dir(folder, combo_names=()) -> tuple[BlendshapeRig, dict]:
 
 def read_target(path, generic: BlendshapeRig):
     """The actor's neutral mesh, checked against the generic topology."""
-    m = _read_obj(path)
+    m = read_mesh(path)
     if m.n_vertices != generic.n_vertices:
         raise InputError(f"has {m.n_vertices} vertices, the generic neutral has {generic.n_vertices}", path)
     if not np.array_equal(m.F, generic.F):
@@ -96,7 +94,7 @@ def read_scans(folder, generic: BlendshapeRig) -> tuple[list[str], np.ndarray]:
         raise InputError("samples folder has no .obj scans", folder)
     names, V = [], []
     for p in files:
-        m = _read_obj(p)
+        m = read_mesh(p)
         if m.n_vertices != generic.n_vertices:
             raise InputError(f"has {m.n_vertices} vertices, the generic neutral has {generic.n_vertices}", p)
         if not np.array_equal(m.F, generic.F):
@@ -133,6 +131,7 @@ def read_mask(path, n: int) -> np.ndarray:
 
 
 def read_json(path, what):
+    """Parse a JSON file; ``what`` names it in the error (``"combos"``, ``"weights-init"``)."""
     p = Path(path)
     try:
         return json.loads(read_text(p))
@@ -150,3 +149,28 @@ def read_keep(path) -> list[str]:
             raise InputError("keep list must hold blendshape names", p)
         return list(data)
     return [ln.split("#", 1)[0].strip() for ln in text.splitlines() if ln.split("#", 1)[0].strip()]
+
+
+def load_ict(path) -> GenericModel:
+    """The ICT-FaceKit skin crop (``ict_skin_blendshapes.npz``) as a :class:`GenericModel`.
+
+    The file holds ``neutral`` (n, 3), quad ``faces`` (p, 4), ``expression_deltas``
+    (53, n, 3) with ``expression_names``, ``identity_deltas`` (d, n, 3) and
+    ``rigid_verts``. Quads are fan-triangulated (as the OBJ reader does) and
+    kept as the rig's polygons. The rigid mask is ICT's ``rigid_verts`` minus
+    the few that an expression moves by more than 2 % of the largest offset
+    (e.g. near the jaw).
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise InputError("ICT blendshape file not found", p)
+    d = np.load(p)
+    V = d["neutral"].astype(np.float64)
+    Q = d["faces"].astype(np.int64)
+    F, owner = fan_triangulate(Q)
+    E = d["expression_deltas"].astype(np.float64)
+    rig = BlendshapeRig(V, E, [str(s) for s in d["expression_names"]], F, [q for q in Q], owner, source=str(p))
+    motion = np.linalg.norm(E, axis=2).max(axis=0)
+    rv = d["rigid_verts"].astype(np.int64)
+    rigid = rv[motion[rv] <= 0.02 * motion.max()]
+    return GenericModel(rig, d["identity_deltas"].astype(np.float64), rigid)

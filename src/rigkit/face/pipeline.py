@@ -10,24 +10,28 @@ factorisation), new weights, new alignment; stops when the fit stops improving.
 
 from __future__ import annotations
 
-import time
-from contextlib import contextmanager, nullcontext
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.params import ParamError, Params, check_choice, check_number
+from rigkit.core.progress import Stages
+from rigkit.core.topology import connected_components
 from rigkit.face.align import procrustes
 from rigkit.face.blendshapes import BlendshapeRig
 from rigkit.face.combos import check_combos, corrective_gradients, expand_bases, split_asymmetric
 from rigkit.face.refine import refine_gradients
-from rigkit.face.transfer import GradientOperator, deformation_transfer, mesh_components, triangle_frames
+from rigkit.face.transfer import GradientOperator, deformation_transfer, triangle_frames
 from rigkit.face.weights import fit_weights
 
+#: weight QP solvers (:func:`rigkit.face.weights.fit_weights`)
+WEIGHT_SOLVERS = ("clarabel", "lsq_linear")
 
-@dataclass
-class FaceParams:
-    """Every constant of the face pipeline (loadable from a settings file).
+
+@dataclass(frozen=True)
+class FaceParams(Params):
+    """Every constant of the face pipeline (frozen, validated; loadable from a settings file).
 
     Attributes
     ----------
@@ -71,6 +75,16 @@ class FaceParams:
         Triangles per stacked per-face solve.
     weight_solver : str
         ``clarabel`` (any terms) or ``lsq_linear`` (no sparseness).
+
+    Examples
+    --------
+    >>> p = FaceParams(iterations=2)
+    >>> p.iterations, p.replace(beta=0.1).beta, p.schedule("beta", 1)
+    (2, 0.1, 0.5)
+    >>> FaceParams(kappa=0)
+    Traceback (most recent call last):
+    ...
+    rigkit.core.params.ParamError: kappa: must be > 0, got 0
     """
 
     iterations: int = 3
@@ -90,25 +104,25 @@ class FaceParams:
     chunk: int = 512
     weight_solver: str = "clarabel"
 
-    def __post_init__(self):
-        checks = {
-            "iterations": self.iterations >= 0,
-            "beta": self.beta > 0,
-            "beta_final": self.beta_final is None or self.beta_final > 0,
-            "closeness_final": self.closeness_final is None or self.closeness_final >= 0,
-            "kappa": self.kappa > 0,
-            "theta": self.theta >= 0,
-            "sparseness": self.sparseness >= 0,
-            "closeness": self.closeness >= 0,
-            "tolerance": self.tolerance >= 0,
-            "rigid_threshold": self.rigid_threshold >= 0,
-            "split_width": self.split_width >= 0,
-            "chunk": self.chunk >= 1,
-            "weight_solver": self.weight_solver in ("clarabel", "lsq_linear"),
-        }
-        bad = [k for k, ok in checks.items() if not ok]
-        if bad:
-            raise InputError(f"face settings out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
+    def validate(self) -> None:
+        check_number("iterations", self.iterations, lo=0, integer=True)
+        check_number("beta", self.beta, lo=0, lo_open=True)
+        if self.beta_final is not None:
+            check_number("beta_final", self.beta_final, lo=0, lo_open=True)
+        check_number("kappa", self.kappa, lo=0, lo_open=True)
+        check_number("theta", self.theta, lo=0)
+        check_number("sparseness", self.sparseness, lo=0)
+        check_number("closeness", self.closeness, lo=0)
+        if self.closeness_final is not None:
+            check_number("closeness_final", self.closeness_final, lo=0)
+        check_number("tolerance", self.tolerance, lo=0)
+        check_number("rigid_threshold", self.rigid_threshold, lo=0)
+        check_number("split_width", self.split_width, lo=0)
+        check_number("chunk", self.chunk, lo=1, integer=True)
+        check_choice("weight_solver", self.weight_solver, WEIGHT_SOLVERS)
+        if self.weight_solver == "lsq_linear" and self.sparseness > 0:
+            raise ParamError("weight_solver", f"lsq_linear cannot take a sparseness term (sparseness = "
+                             f"{self.sparseness:g}); set sparseness = 0 or use clarabel")
 
     def schedule(self, name: str, step: int) -> float:
         """Value of ``name`` (``beta`` or ``closeness``) at a step: geometric from its first to its final value.
@@ -127,10 +141,6 @@ class FaceParams:
         if first <= 0 or last <= 0:
             return float(first + (last - first) * f)
         return float(first * (last / first) ** f)
-
-    @classmethod
-    def keys(cls) -> list[str]:
-        return [f.name for f in fields(cls)]
 
 
 @dataclass
@@ -188,7 +198,7 @@ class FaceResult:
             "fit_residual_rms": self.residuals,
             "fit_residual_relative": [r / diag for r in self.residuals],
             "scan_residual_rms": dict(zip(self.scan_names, self.scan_residuals.tolist())),
-            "params": asdict(self.params),
+            "params": self.params.to_dict(),
         }
 
     def weights_dict(self) -> dict:
@@ -205,20 +215,6 @@ class FaceResult:
         }
 
 
-class _Timer:
-    def __init__(self, progress):
-        self.progress = progress
-        self.times: dict[str, float] = {}
-
-    @contextmanager
-    def stage(self, name):
-        ctx = self.progress.stage(name) if self.progress is not None else nullcontext()
-        t = time.perf_counter()
-        with ctx:
-            yield
-        self.times[name] = self.times.get(name, 0.0) + time.perf_counter() - t
-
-
 def _index_set(idx, n, what) -> np.ndarray:
     idx = np.asarray(idx)
     if idx.size and not np.issubdtype(idx.dtype, np.integer):
@@ -233,7 +229,7 @@ def _index_set(idx, n, what) -> np.ndarray:
 def default_anchors(rig: BlendshapeRig) -> np.ndarray:
     """One vertex per connected component: the one the generic blendshapes move least."""
     n = rig.n_vertices
-    ncomp, lab = mesh_components(n, rig.F)
+    _, lab = connected_components(rig.F, n)
     motion = np.linalg.norm(rig.deltas, axis=2).max(axis=0) if rig.n_shapes else np.zeros(n)
     order = np.lexsort((np.arange(n), motion))
     _, first = np.unique(lab[order], return_index=True)
@@ -330,14 +326,17 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         Generic combo shapes ``{combo: (n, 3) positions}`` giving the correctives.
     on_iteration : callable, optional
         ``on_iteration(i, deltas, weights)`` after each refinement iteration (debug output).
-    progress : object with a ``stage(name)`` context manager, optional
+    progress : callable(str), optional
+        The progress protocol (:mod:`rigkit.core.progress`): called with each
+        stage's name as it starts and with ``"refine i/n"`` as each refinement
+        iteration starts.
 
     Returns
     -------
     FaceResult
     """
     params = params or FaceParams()
-    timer = _Timer(progress)
+    st = Stages(progress)
     N = np.asarray(target_neutral, dtype=np.float64)
     S = np.asarray(scans, dtype=np.float64)
     n = generic.n_vertices
@@ -358,7 +357,7 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
     combo_shapes = dict(combo_shapes or {})
     base_generic = generic
 
-    with timer.stage("transfer"):
+    with st.stage("transfer"):
         if params.split_asymmetric:
             xw = float(np.ptp(generic.neutral[:, 0])) or 1.0
             generic = split_asymmetric(generic, params.split_width * xw)
@@ -383,7 +382,7 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         else:
             corrective = np.zeros((0, n, 3))
 
-    with timer.stage("align+weights"):
+    with st.stage("align+weights"):
         rig_idx = default_rigid(base_generic, params.rigid_threshold) if rigid is None else _index_set(rigid, n, "rigid mask")
         if len(rig_idx) < 3:
             raise InputError(f"rigid mask needs at least 3 vertices, has {len(rig_idx)}")
@@ -414,14 +413,15 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
     it_run = 0
     eye = np.eye(3)
     for it in range(1, params.iterations + 1):
-        with timer.stage("refine gradients"):
+        st.report(f"refine {it}/{params.iterations}")
+        with st.stage("refine gradients"):
             G = R[:, None] @ Fraw - eye
             D = refine_gradients(W, G, Dstar, params.schedule("beta", it), params.kappa, params.theta, free=free,
                                  chunk=params.chunk)
-        with timer.stage("positions"):
+        with st.stage("positions"):
             deltas = op.solve(D)
             deltas[~free] = prior[~free]
-        with timer.stage("align+weights"):
+        with st.stage("align+weights"):
             W = fit_weights(deltas, aligned - N, params.sparseness, params.schedule("closeness", it), guesses,
                             solver=params.weight_solver, refit=params.refit_weights, support=support)
             pred = N + np.tensordot(W, deltas, axes=(1, 0))
@@ -442,11 +442,11 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
             break
 
     deltas = best["deltas"]
-    with timer.stage("combos"):
+    with st.stage("combos"):
         cd = np.stack([deltas[expand_bases(combos[c], names)].sum(axis=0) + corrective[j]
                        for j, c in enumerate(combos)]) if combos else np.zeros((0, n, 3))
     rig = BlendshapeRig(N, deltas, names, generic.F, generic.polygons, generic.face_polygon, source="actor rig")
     return FaceResult(rig=rig, prior_deltas=prior, combo_names=list(combos), combo_deltas=cd, scan_names=scan_names,
                       weights=best["W"], rotations=best["R"], translations=best["t"], residuals=residuals,
-                      scan_residuals=best["res"], times=timer.times, iterations_run=it_run,
+                      scan_residuals=best["res"], times=st.timings, iterations_run=it_run,
                       best_iteration=best["it"], params=params)

@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from rigkit.core.errors import InputError
 from rigkit.core.solvers import factorize
+from rigkit.core.topology import connected_components
 from rigkit.face.align import procrustes
 
 
@@ -29,14 +29,6 @@ def triangle_frames(V, F) -> np.ndarray:
     ln = np.linalg.norm(nrm, axis=-1, keepdims=True)
     e3 = nrm / np.sqrt(np.maximum(ln, np.finfo(float).tiny))
     return np.stack([e1, e2, e3], axis=-1)
-
-
-def mesh_components(n: int, F) -> tuple[int, np.ndarray]:
-    """Connected components of the vertex graph of ``F`` (unreferenced vertices are their own)."""
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
-    G = sp.coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    return connected_components(G, directed=False)
 
 
 class GradientOperator:
@@ -85,7 +77,7 @@ class GradientOperator:
         used = np.zeros(n, bool)
         used[F.ravel()] = True
         if fixed is None:
-            ncomp, lab = mesh_components(n, F)
+            ncomp, lab = connected_components(F, n)
             first = np.full(ncomp, n)
             np.minimum.at(first, lab[used], np.nonzero(used)[0])
             fixed = first[first < n]

@@ -25,13 +25,28 @@ CONFIDENCE_THRESHOLD = 0.5
 
 
 def bone_directions(skeleton: Skeleton) -> np.ndarray:
-    """Unit direction (b, 3) of every bone, from its first joint to its second."""
+    """Unit direction of every bone, from its first joint to its second.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+
+    Returns
+    -------
+    D : (b, 3) float array
+        ``(C[BE[:, 1]] - C[BE[:, 0]]) / |...|``.
+    """
     D = skeleton.C[skeleton.BE[:, 1]] - skeleton.C[skeleton.BE[:, 0]]
     return D / np.linalg.norm(D, axis=1)[:, None]
 
 
 def project_bones(frames: FaceFrames, skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
     """Bones projected into every face.
+
+    Parameters
+    ----------
+    frames : FaceFrames
+    skeleton : Skeleton
 
     Returns
     -------
@@ -61,14 +76,36 @@ def project_bones(frames: FaceFrames, skeleton: Skeleton) -> tuple[np.ndarray, n
 
 
 def face_weights(F: np.ndarray, W: np.ndarray) -> np.ndarray:
-    """Per-face bone weights (m, b): mean of the face's vertex weights."""
+    """Per-face bone weights: the mean of the face's three vertex weights.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+    W : (n, b) float array
+        Per-vertex weights.
+
+    Returns
+    -------
+    Wf : (m, b) float array
+    """
     W = np.asarray(W)
     F = np.asarray(F)
     return (W[F[:, 0]] + W[F[:, 1]] + W[F[:, 2]]) / 3.0
 
 
 def dominance(Wf: np.ndarray) -> np.ndarray:
-    """``1 - (largest - second largest)`` face weight, per face (m,)."""
+    """Dominance ``1 - (largest - second largest)`` face weight, per face.
+
+    Parameters
+    ----------
+    Wf : (m, b) float array
+        Face weights.
+
+    Returns
+    -------
+    d : (m,) float array
+        ``1 - (w_(1) - w_(2))``; with one bone, ``1 - w``.
+    """
     if Wf.shape[1] == 1:
         return 1.0 - Wf[:, 0]
     top2 = -np.partition(-Wf, 1, axis=1)[:, :2]

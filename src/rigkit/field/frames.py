@@ -40,9 +40,18 @@ class FaceFrames:
     area: np.ndarray
 
     def to_complex(self, T: np.ndarray) -> np.ndarray:
-        """Complex coordinates of 3D vectors ``T`` (m, 3) or (m, k, 3) in each face's frame.
+        """Complex coordinates of 3D vectors in each face's frame.
 
-        The normal component is dropped (this *is* the projection onto the face plane).
+        Parameters
+        ----------
+        T : (m, 3) or (m, k, 3) float array
+            One vector (or ``k`` vectors) per face.
+
+        Returns
+        -------
+        (m,) or (m, k) complex array
+            ``T . B1 + i T . B2``; the normal component is dropped (this *is*
+            the projection onto the face plane).
         """
         T = np.asarray(T, dtype=np.float64)
         if T.ndim == 2:
@@ -50,7 +59,17 @@ class FaceFrames:
         return np.einsum("ikj,ij->ik", T, self.B1) + 1j * np.einsum("ikj,ij->ik", T, self.B2)
 
     def to_3d(self, Z: np.ndarray) -> np.ndarray:
-        """3D vectors from complex coordinates ``Z`` (m,) -> (m, 3) or (m, k) -> (m, k, 3)."""
+        """3D vectors from complex coordinates in each face's frame.
+
+        Parameters
+        ----------
+        Z : (m,) or (m, k) complex array
+
+        Returns
+        -------
+        (m, 3) or (m, k, 3) float array
+            ``Re(Z) B1 + Im(Z) B2``.
+        """
         Z = np.asarray(Z)
         if Z.ndim == 1:
             return Z.real[:, None] * self.B1 + Z.imag[:, None] * self.B2
@@ -118,12 +137,25 @@ class EdgeTopology:
 
     @property
     def is_closed(self) -> bool:
+        """No boundary edges."""
         return self.n_boundary_edges == 0
 
 
 def corner_angles(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Interior angle (m, 3) at each corner of each triangle.
+    """Interior angle at each corner of each triangle.
 
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    A : (m, 3) float array
+        ``A[f, k]``: the angle at vertex ``F[f, k]``, in ``[0, pi]``.
+
+    Notes
+    -----
     ``atan2(|a x b|, a . b)``; ``|a x b|`` is twice the face area at every
     corner, so one cross product serves all three corners.
     """
@@ -149,6 +181,10 @@ def edge_topology(mesh: Mesh, what: str = "the field") -> EdgeTopology:
         allowed (they carry no smoothness term and their vertices no index).
     what : str
         Named in the error message.
+
+    Returns
+    -------
+    EdgeTopology
 
     Raises
     ------

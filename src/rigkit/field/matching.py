@@ -101,6 +101,7 @@ class Singularities:
 
     @property
     def count(self) -> int:
+        """Number of singular vertices."""
         return int(self.vertices.size)
 
     @property
@@ -138,8 +139,19 @@ def singularities(effort: np.ndarray, EV: np.ndarray, angle_defect: np.ndarray, 
 
 
 def orthogonal_cross(X0: np.ndarray) -> np.ndarray:
-    """The orthogonal cross with the same ``X0``: roots of ``z^4 + X0`` (m, 4), counter-clockwise.
+    """The orthogonal cross with the same ``X0``: the roots of ``z^4 + X0``.
 
+    Parameters
+    ----------
+    X0 : (m,) complex array
+
+    Returns
+    -------
+    Z : (m, 4) complex array
+        The four roots per face, counter-clockwise.
+
+    Notes
+    -----
     For an orthogonal PolyVector (``X2 = 0``) this is the field itself; in
     general it is the field's closest cross in the sense of dropping ``X2``.
     """

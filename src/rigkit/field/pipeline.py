@@ -2,7 +2,9 @@
 
 ``rig_field(mesh, skeleton, W, params)`` is the library entry point;
 ``compute_rig_field`` adds the skinning-weight computation and
-``write_field_outputs`` writes what ``rigkit field`` writes.
+``write_field_outputs`` writes what ``rigkit field`` writes (the figures,
+which :mod:`rigkit.viz.field` draws, are passed in by the caller: viz sits
+above field).
 
 Normalisation: mesh and rig are mapped together by ``x -> s (x - min V)`` with
 ``s = 1 / (largest bounding-box side of the mesh)``, so the mesh fits the unit
@@ -13,23 +15,28 @@ coordinates (the frames of a uniformly scaled mesh are the same).
 Boundary treatment: an open (edge-manifold, consistently oriented) mesh is
 accepted; boundary edges carry no smoothness term (natural boundary
 condition) and boundary vertices get no singularity index. The check that the
-rig lies inside the mesh (winding number of bone midpoints > 0.5) is only
-made on closed meshes.
+rig lies inside the mesh (winding number of bone midpoints > 0.5,
+:func:`rigkit.core.geometry.winding_number`) is only made on closed meshes.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import winding_number
 from rigkit.core.mesh import Mesh
+from rigkit.core.params import check_choice
+from rigkit.core.progress import ProgressFn, Stages
 from rigkit.core.rig import check_weights
 from rigkit.core.skeleton import Skeleton
 from rigkit.field.confidence import bone_confidence
-from rigkit.field.frames import FaceFrames, edge_topology, edge_vectors_in_frames, face_frames
+from rigkit.field.frames import EdgeTopology, FaceFrames, edge_topology, edge_vectors_in_frames, face_frames
 from rigkit.field.matching import Singularities, principal_matching, singularities
 from rigkit.field.polyvector import (
     FieldParams,
@@ -39,6 +46,10 @@ from rigkit.field.polyvector import (
     polyvector_roots,
     solve_polyvector,
 )
+from rigkit.io.atomic import write_bytes_atomic
+from rigkit.io.directional import write_rawfield, write_singularities
+from rigkit.io.dmat import write_dmat
+from rigkit.skinning import compute_weights
 
 #: a bone counts as inside the mesh if the winding number at its midpoint exceeds this
 INSIDE_WINDING = 0.5
@@ -59,6 +70,8 @@ class FieldResult:
     raw : (m, 4, 3) float
         The same vectors in 3D, original mesh coordinates (Directional raw field).
     frames : FaceFrames
+    topology : EdgeTopology
+        Interior edges, boundary, angle defects, Euler characteristic.
     matching, effort : (e,) int, (e,) float
         Principal matching and effort on interior edges (``topology.EF``).
     sings : Singularities
@@ -72,6 +85,16 @@ class FieldResult:
     scale : float
         Normalisation factor ``s``.
     info : SolveInfo
+    bones_inside : (b,) bool
+        Bones whose midpoint has winding number > 0.5 (all, on an open mesh).
+    faces_undetermined : int
+        Faces only the regulariser constrains (zero PolyVector).
+    time_field_s, time_weights_s : float
+        Seconds for :func:`rig_field` and for the weights (0 when given).
+    weights_source : str
+        ``"given"``, ``"bbw"`` or ``"heat"``.
+    timings : dict
+        Seconds per stage of :func:`rig_field`.
     """
 
     mesh: Mesh
@@ -82,7 +105,7 @@ class FieldResult:
     Z: np.ndarray
     raw: np.ndarray
     frames: FaceFrames
-    topology: object
+    topology: EdgeTopology
     matching: np.ndarray
     effort: np.ndarray
     sings: Singularities
@@ -100,7 +123,7 @@ class FieldResult:
     timings: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
-        """The statistics ``rigkit field --json`` writes."""
+        """The statistics ``rigkit field --json`` writes (a JSON-ready flat dict)."""
         e = self.energies
         return {
             "vertices": self.mesh.n_vertices,
@@ -132,82 +155,26 @@ class FieldResult:
         }
 
 
-def winding_numbers(V: np.ndarray, F: np.ndarray, Q: np.ndarray, closed: bool = False) -> np.ndarray:
-    """Winding number of a few points ``Q`` (k, 3) with respect to the triangle mesh ``(V, F)``.
+def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
+    """Scale and offset that map ``V`` into the unit cube.
 
     Parameters
     ----------
     V : (n, 3) float array
-    F : (m, 3) int array
-    Q : (k, 3) float array
-    closed : bool
-        ``True`` promises a closed, consistently oriented mesh: the winding
-        number is then an integer off the surface and is counted exactly along
-        a ray (below). ``False``: the generalised winding number, exact
-        Van Oosterom-Strackee solid angles summed over all faces.
 
     Returns
     -------
-    (k,) float array
+    s : float
+        ``1 / (largest bounding-box side)``.
+    offset : (3,) float array
+        The bounding box's lower corner; ``s (V - offset)`` lies in the unit
+        cube and touches it.
 
-    Notes
-    -----
-    Ray count: the ray ``q + t (1, 0, 0)``, ``t > 0``, crosses the faces whose
-    projection onto the ``yz`` plane contains ``(q_y, q_z)`` (a bounding-box
-    filter, then the three 2D edge functions) at an ``x`` beyond ``q_x``; each
-    crossing counts ``sign(n_x)``, the side the face's normal faces. For a
-    closed oriented surface this sum equals the solid-angle winding number.
-    A point whose ray grazes an edge or vertex (an edge function within
-    rounding of zero) or that lies on the surface is evaluated with the exact
-    solid angles instead, so the result never depends on a tie.
+    Raises
+    ------
+    InputError
+        A mesh of zero extent.
     """
-    V = np.asarray(V, dtype=np.float64)
-    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 3)
-    F = np.asarray(F)
-    out = np.empty(len(Q))
-    if not closed:
-        for k, q in enumerate(Q):
-            out[k] = _solid_angle_winding(V, F, q)
-        return out
-    X, Y, Z = (np.ascontiguousarray(V[:, j])[F] for j in range(3))  # (m, 3) coordinates of the corners
-    ylo, yhi, zlo, zhi = Y.min(1), Y.max(1), Z.min(1), Z.max(1)
-    ext = float(np.max(V.max(axis=0) - V.min(axis=0))) if len(V) else 1.0
-    tol = 1e-10 * ext * ext
-    for k, q in enumerate(Q):
-        c = np.flatnonzero((ylo <= q[1]) & (yhi >= q[1]) & (zlo <= q[2]) & (zhi >= q[2]))
-        y = Y[c] - q[1]
-        z = Z[c] - q[2]
-        # e_i: twice the signed area of (corner i+1, corner i+2, q) in the yz plane
-        e = np.stack([y[:, (i + 1) % 3] * z[:, (i + 2) % 3] - z[:, (i + 1) % 3] * y[:, (i + 2) % 3]
-                      for i in range(3)], axis=1)
-        det = e.sum(axis=1)  # twice the signed projected area = n_x of the face (up to a factor)
-        if (np.abs(e) <= tol).any():
-            out[k] = _solid_angle_winding(V, F, q)
-            continue
-        hit = ((e > 0).all(axis=1) | (e < 0).all(axis=1))
-        xs = np.einsum("ij,ij->i", e[hit], X[c[hit]]) / det[hit]
-        dx = xs - q[0]
-        if (np.abs(dx) <= 1e-10 * ext).any():  # on the surface
-            out[k] = _solid_angle_winding(V, F, q)
-            continue
-        out[k] = float(np.sum(np.sign(det[hit])[dx > 0]))
-    return out
-
-
-def _solid_angle_winding(V: np.ndarray, F: np.ndarray, q: np.ndarray) -> float:
-    """Generalised winding number of one point: signed solid angles of all faces over 4 pi."""
-    A = V[F[:, 0]] - q
-    B = V[F[:, 1]] - q
-    C = V[F[:, 2]] - q
-    la, lb, lc = (np.sqrt(np.einsum("ij,ij->i", X, X)) for X in (A, B, C))
-    det = np.einsum("ij,ij->i", A, np.cross(B, C))
-    den = (la * lb * lc + np.einsum("ij,ij->i", A, B) * lc + np.einsum("ij,ij->i", B, C) * la
-           + np.einsum("ij,ij->i", C, A) * lb)
-    return float(np.sum(np.arctan2(det, den)) / (2.0 * np.pi))
-
-
-def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
-    """``(s, offset)`` with ``s (V - offset)`` inside the unit cube, touching it."""
     lo = V.min(axis=0)
     ext = float(np.max(V.max(axis=0) - lo))
     if ext <= 0:
@@ -215,7 +182,8 @@ def normalise_to_unit_cube(V: np.ndarray) -> tuple[float, np.ndarray]:
     return 1.0 / ext, lo
 
 
-def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = None) -> FieldResult:
+def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = None,
+              progress: ProgressFn = None) -> FieldResult:
     """Rig-guided PolyVector field of ``mesh`` for ``skeleton`` with vertex weights ``W``.
 
     Parameters
@@ -227,10 +195,16 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     W : (n, b) float array
         Skinning weights, one column per bone.
     params : FieldParams, optional
+    progress : callable(str), optional
+        Called with the name of each stage as it starts
+        (:mod:`rigkit.core.progress`).
 
     Returns
     -------
     FieldResult
+        Its ``timings`` hold the seconds of the stages ``topology``,
+        ``inside_check``, ``frames_confidence``, ``solve``, ``matching`` and
+        ``energies_output``.
 
     Raises
     ------
@@ -240,65 +214,60 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
     """
     params = FieldParams() if params is None else params
     t0 = time.perf_counter()
-    tm = {}
-    W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "weights")
-    if skeleton.n_bones == 0:
-        raise InputError("the rig has no bones", skeleton.source)
-    topo = edge_topology(mesh)
-    s, off = normalise_to_unit_cube(mesh.V)
-    Vs = s * (mesh.V - off)
-    Cs = s * (skeleton.C - off)
-    sk = Skeleton(Cs, skeleton.BE, skeleton.names, skeleton.source)
-    tm["topology"] = time.perf_counter() - t0
+    st = Stages(progress)
+    with st.stage("topology"):
+        W = check_weights(W, mesh.n_vertices, skeleton.n_bones, "weights")
+        if skeleton.n_bones == 0:
+            raise InputError("the rig has no bones", skeleton.source)
+        topo = edge_topology(mesh)
+        s, off = normalise_to_unit_cube(mesh.V)
+        Vs = s * (mesh.V - off)
+        Cs = s * (skeleton.C - off)
+        sk = Skeleton(Cs, skeleton.BE, skeleton.names, skeleton.source)
 
-    t = time.perf_counter()
-    if topo.is_closed:
-        mid = 0.5 * (Cs[skeleton.BE[:, 0]] + Cs[skeleton.BE[:, 1]])
-        inside = winding_numbers(Vs, mesh.F, mid, closed=True) > INSIDE_WINDING
-        if not inside.any():
-            raise InputError(
-                f"no bone of the rig lies inside the mesh (winding number at every bone midpoint <= {INSIDE_WINDING}); "
-                "are the mesh and the rig in the same coordinates?",
-                skeleton.source,
-            )
-    else:
-        inside = np.ones(skeleton.n_bones, bool)
-    tm["inside_check"] = time.perf_counter() - t
+    with st.stage("inside_check"):
+        if topo.is_closed:
+            mid = 0.5 * (Cs[skeleton.BE[:, 0]] + Cs[skeleton.BE[:, 1]])
+            inside = winding_number(Vs, mesh.F, mid) > INSIDE_WINDING
+            if not inside.any():
+                raise InputError(
+                    f"no bone of the rig lies inside the mesh (winding number at every bone midpoint <= "
+                    f"{INSIDE_WINDING}); are the mesh and the rig in the same coordinates?",
+                    skeleton.source,
+                )
+        else:
+            inside = np.ones(skeleton.n_bones, bool)
 
-    t = time.perf_counter()
-    frames = face_frames(Vs, mesh.F)
-    ef, eg = edge_vectors_in_frames(Vs, frames, topo, mesh.F)
-    v, Wf, c = bone_confidence(frames, mesh.F, sk, np.clip(W, 0.0, 1.0))
-    kappa = c * Wf * frames.area[:, None]
-    tm["frames_confidence"] = time.perf_counter() - t
+    with st.stage("frames_confidence"):
+        frames = face_frames(Vs, mesh.F)
+        ef, eg = edge_vectors_in_frames(Vs, frames, topo, mesh.F)
+        v, Wf, c = bone_confidence(frames, mesh.F, sk, np.clip(W, 0.0, 1.0))
+        kappa = c * Wf * frames.area[:, None]
 
-    t = time.perf_counter()
-    X0, X2, info = solve_polyvector(params, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg)
-    tm["solve"] = time.perf_counter() - t
+    with st.stage("solve"):
+        X0, X2, info = solve_polyvector(params, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg)
 
-    t = time.perf_counter()
-    u1, u2 = polyvector_roots(X0, X2)
-    Z, theta = ccw_vectors(u1, u2, return_angles=True)
-    matching, effort = principal_matching(Z, topo.EF, ef, eg, theta)
-    interior = topo.used_vertex & ~topo.boundary_vertex
-    sings = singularities(effort, topo.EV, topo.angle_defect, interior, N_DIRECTIONS)
-    tm["matching"] = time.perf_counter() - t
+    with st.stage("matching"):
+        u1, u2 = polyvector_roots(X0, X2)
+        Z, theta = ccw_vectors(u1, u2, return_angles=True)
+        matching, effort = principal_matching(Z, topo.EF, ef, eg, theta)
+        interior = topo.used_vertex & ~topo.boundary_vertex
+        sings = singularities(effort, topo.EV, topo.angle_defect, interior, N_DIRECTIONS)
 
-    t = time.perf_counter()
-    diam = (frames.area[topo.EF[:, 0]] + frames.area[topo.EF[:, 1]]) / 3.0
-    E = energies(X0, X2, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg, diam=diam)
-    E["total"] = (params.lambda_align * E["alignment"] + params.lambda_smooth * E["smoothness"]
-                  + params.lambda_orth * E["orthogonality"])
-    if np.array_equal(Z[:, 2:], -Z[:, :2]):  # sorted u, v, -u, -v: the second pair is the first negated
-        half = frames.to_3d(Z[:, :2])
-        raw = np.concatenate([half, -half], axis=1)
-    else:  # not antipodal pairs (cannot happen for sorted u, v, -u, -v; kept as the general path)
-        raw = frames.to_3d(Z)
-    # faces nothing but the regulariser constrains (only without smoothness): zero PolyVector
-    undetermined = 0
-    if info.mode == "linear" and params.lambda_smooth == 0:
-        undetermined = int(np.count_nonzero(kappa.max(axis=1) <= 0)) if params.lambda_align > 0 else mesh.n_faces
-    tm["energies_output"] = time.perf_counter() - t
+    with st.stage("energies_output"):
+        diam = (frames.area[topo.EF[:, 0]] + frames.area[topo.EF[:, 1]]) / 3.0
+        E = energies(X0, X2, area=frames.area, v=v, kappa=kappa, EF=topo.EF, ef=ef, eg=eg, diam=diam)
+        E["total"] = (params.lambda_align * E["alignment"] + params.lambda_smooth * E["smoothness"]
+                      + params.lambda_orth * E["orthogonality"])
+        if np.array_equal(Z[:, 2:], -Z[:, :2]):  # sorted u, v, -u, -v: the second pair is the first negated
+            half = frames.to_3d(Z[:, :2])
+            raw = np.concatenate([half, -half], axis=1)
+        else:  # an angle tie broken differently for a vector and its opposite: map all four
+            raw = frames.to_3d(Z)
+        # faces nothing but the regulariser constrains (only without smoothness): zero PolyVector
+        undetermined = 0
+        if info.mode == "linear" and params.lambda_smooth == 0:
+            undetermined = int(np.count_nonzero(kappa.max(axis=1) <= 0)) if params.lambda_align > 0 else mesh.n_faces
     for name, arr in (("X0", X0), ("X2", X2), ("raw", raw)):
         if not np.isfinite(arr).all():  # pragma: no cover - guarded by the solver
             raise InputError(f"the field solve produced non-finite {name}")
@@ -306,72 +275,86 @@ def rig_field(mesh: Mesh, skeleton: Skeleton, W, params: FieldParams | None = No
         mesh=mesh, skeleton=skeleton, params=params, X0=X0, X2=X2, Z=Z, raw=raw, frames=frames,
         topology=topo, matching=matching, effort=effort, sings=sings, energies=E, confidence=c,
         face_weights=Wf, W=W, scale=s, info=info, bones_inside=inside, faces_undetermined=undetermined,
-        time_field_s=time.perf_counter() - t0, timings=tm,
+        time_field_s=time.perf_counter() - t0, timings=st.timings,
     )
 
 
 def compute_rig_field(mesh: Mesh, skeleton: Skeleton, *, W=None, skinning: str = "bbw",
-                      params: FieldParams | None = None) -> FieldResult:
-    """:func:`rig_field`, computing the weights first when ``W`` is None.
+                      params: FieldParams | None = None, progress: ProgressFn = None) -> FieldResult:
+    """:func:`rig_field`, computing the skinning weights first when ``W`` is None.
 
-    ``skinning`` is ``"bbw"`` or ``"heat"`` (through
-    ``rigkit.skinning.weights.compute_weights``). The weight time is reported
-    separately (``time_weights_s``).
+    Parameters
+    ----------
+    mesh : Mesh
+    skeleton : Skeleton
+    W : (n, b) float array, optional
+        Given weights; ``None`` computes them.
+    skinning : {"bbw", "heat"}
+        The weight method (:func:`rigkit.skinning.compute_weights`), used
+        only when ``W`` is None.
+    params : FieldParams, optional
+    progress : callable(str), optional
+        Called with the name of each stage (``weights``, the weight method's
+        stages, then :func:`rig_field`'s).
+
+    Returns
+    -------
+    FieldResult
+        With ``time_weights_s`` (0 for given weights) and ``weights_source``
+        (``"given"`` or the method).
+
+    Raises
+    ------
+    ParamError
+        An unknown ``skinning`` method.
+    InputError
+        See :func:`rig_field` and the weight method.
     """
     tw = 0.0
     source = "given"
     if W is None:
-        if skinning not in ("bbw", "heat"):
-            raise InputError(f"unknown skinning method {skinning!r}; choose bbw or heat", "--skinning")
-        try:
-            from rigkit.skinning.weights import compute_weights
-        except ImportError:  # pragma: no cover - depends on the skinning module being installed
-            raise InputError("skinning weights are not available in this build (rigkit.skinning.weights); "
-                             "pass --weights W.dmat", "--skinning") from None
-        t = time.perf_counter()
-        W = compute_weights(mesh, skeleton, skinning)
-        W = getattr(W, "W", W)
-        tw = time.perf_counter() - t
+        check_choice("skinning", skinning, ("bbw", "heat"))
+        st = Stages(progress)
+        with st.stage("weights"):
+            W = compute_weights(mesh, skeleton, skinning, progress=progress).W
+        tw = st.timings["weights"]
         source = skinning
-    res = rig_field(mesh, skeleton, W, params)
+    res = rig_field(mesh, skeleton, W, params, progress=progress)
     res.time_weights_s = tw
     res.weights_source = source
     return res
 
 
-def write_field_outputs(outdir, result: FieldResult, *, png: bool = False) -> list:
-    """Write ``field.rawfield``, ``singularities.sings``, ``weights.dmat`` (and, with ``png``, figures).
+def write_field_outputs(outdir, result: FieldResult, *, figures: Mapping[str, bytes] | None = None) -> list[Path]:
+    """Write what ``rigkit field`` writes into the folder ``outdir``.
 
-    Everything is rendered in memory first, then each file is written
-    atomically, so an error never leaves a partial set of outputs.
+    Parameters
+    ----------
+    outdir : str or Path
+        Created if missing.
+    result : FieldResult
+    figures : mapping of file name to PNG bytes, optional
+        Figures rendered beforehand, e.g. by
+        :func:`rigkit.viz.field.field_figures` (``rig.png``,
+        ``confidence.png``, ``field.png``); written beside the data.
 
     Returns
     -------
-    list of written paths
+    list of Path
+        ``field.rawfield`` and ``singularities.sings`` (Directional's formats,
+        :mod:`rigkit.io.directional`), ``weights.dmat``, then the figures.
+
+    Notes
+    -----
+    Every file is written atomically; the figures come rendered, so nothing
+    that can fail runs between the first and the last file written.
     """
-    from pathlib import Path
-
-    from rigkit.field.directional_io import rawfield_text, sings_text
-    from rigkit.io.atomic import write_bytes_atomic, write_text_atomic
-    from rigkit.io.dmat import write_dmat
-
     out = Path(outdir)
-    texts = {
-        out / "field.rawfield": rawfield_text(result.raw),
-        out / "singularities.sings": sings_text(N_DIRECTIONS, result.sings.vertices, result.sings.indices),
-    }
-    pngs = {}
-    if png:
-        from rigkit.viz.field import field_figures
-
-        pngs = {out / name: data for name, data in field_figures(result).items()}
-    written = []
-    for p, text in texts.items():
-        write_text_atomic(p, text)
-        written.append(p)
-    write_dmat(out / "weights.dmat", result.W)
-    written.append(out / "weights.dmat")
-    for p, data in pngs.items():
-        write_bytes_atomic(p, data)
-        written.append(p)
+    written = [out / "field.rawfield", out / "singularities.sings", out / "weights.dmat"]
+    write_rawfield(written[0], result.raw)
+    write_singularities(written[1], N_DIRECTIONS, result.sings.vertices, result.sings.indices)
+    write_dmat(written[2], result.W)
+    for name, data in (figures or {}).items():
+        write_bytes_atomic(out / name, data)
+        written.append(out / name)
     return written

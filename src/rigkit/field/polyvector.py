@@ -111,21 +111,32 @@ normalised so that :math:`\sum_f A_f |X_0|^2 = \sum_f A_f`. With
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
+from rigkit.core.params import ParamError, Params
 from rigkit.core.solvers import factorize_hermitian, factorize_hermitian_lower, graph_fill_reducing_order
 
 #: relative Tikhonov weight added to every face (see the module docstring)
 REGULARISER = 1e-9
 
 
+#: the thesis' four energy weightings, ``name -> (lambda_align, lambda_smooth, lambda_orth)``
+PRESET_WEIGHTS = {
+    "default": (0.65, 0.2, 0.15),
+    "alignment": (0.999, 0.0005, 0.0005),
+    "smoothness": (0.0005, 0.999, 0.0005),
+    "orthogonality": (0.0005, 0.0005, 0.999),
+}
+#: the preset names, for ``--preset`` choices
+PRESETS = tuple(PRESET_WEIGHTS)
+
+
 @dataclass(frozen=True)
-class FieldParams:
+class FieldParams(Params):
     """Weights of the rig-guided PolyVector energy.
 
     Parameters
@@ -137,55 +148,62 @@ class FieldParams:
     lambda_orth : float
         Weight of the orthogonality energy (default 0.15).
 
+    Raises
+    ------
+    ParamError
+        A weight that is negative or not finite (naming it), or all three zero.
+
     Notes
     -----
     Any non-negative triple with a positive sum is accepted;
-    :meth:`preset` gives the thesis' four settings.
+    :meth:`preset` gives the thesis' four settings. Frozen and validated
+    (:class:`rigkit.core.params.Params`): override with :meth:`replace`,
+    export with :meth:`to_dict`.
+
+    Examples
+    --------
+    >>> FieldParams().to_dict()
+    {'lambda_align': 0.65, 'lambda_smooth': 0.2, 'lambda_orth': 0.15}
+    >>> FieldParams.preset("smoothness").replace(lambda_align=0.5, lambda_orth=None).to_dict()
+    {'lambda_align': 0.5, 'lambda_smooth': 0.999, 'lambda_orth': 0.0005}
+    >>> FieldParams(lambda_orth=-1)
+    Traceback (most recent call last):
+    ...
+    rigkit.core.params.ParamError: lambda_orth: must be a finite non-negative number, got -1
     """
 
     lambda_align: float = 0.65
     lambda_smooth: float = 0.2
     lambda_orth: float = 0.15
 
-    def __post_init__(self):
+    def validate(self) -> None:
+        """Each weight finite and non-negative, and not all three zero."""
         for name in ("lambda_align", "lambda_smooth", "lambda_orth"):
             val = getattr(self, name)
-            try:
-                val = float(val)
-            except (TypeError, ValueError):
-                raise InputError(f"{name} must be a number, got {val!r}") from None
             if not np.isfinite(val) or val < 0:
-                raise InputError(f"{name} must be a finite non-negative number, got {val}")
-            object.__setattr__(self, name, val)
+                raise ParamError(name, f"must be a finite non-negative number, got {val:g}")
         if self.lambda_align + self.lambda_smooth + self.lambda_orth <= 0:
-            raise InputError("lambda_align, lambda_smooth and lambda_orth are all zero: nothing to minimise")
+            raise ParamError("lambda_align", "is 0 and so are lambda_smooth and lambda_orth (all zero): "
+                                             "nothing to minimise")
 
     @classmethod
     def preset(cls, name: str) -> "FieldParams":
-        """``default`` (0.65/0.2/0.15) or ``alignment``/``smoothness``/``orthogonality``
-        (0.999 for the named energy, 0.0005 for the other two)."""
+        """The thesis' weights ``name``: one of :data:`PRESETS`.
+
+        ``default`` is 0.65/0.2/0.15; ``alignment``, ``smoothness`` and
+        ``orthogonality`` give 0.999 to the named energy and 0.0005 to the
+        other two.
+
+        Raises
+        ------
+        ParamError
+            An unknown name (the parameter ``preset``).
+        """
         try:
-            a, s, o = _PRESETS[name]
+            a, s, o = PRESET_WEIGHTS[name]
         except KeyError:
-            raise InputError(f"unknown preset {name!r}; choose one of {', '.join(_PRESETS)}") from None
+            raise ParamError("preset", f"unknown preset {name!r}; choose one of {', '.join(PRESETS)}") from None
         return cls(a, s, o)
-
-    def replace(self, **kw) -> "FieldParams":
-        kw = {k: v for k, v in kw.items() if v is not None}
-        return dataclasses.replace(self, **kw)
-
-    def to_dict(self) -> dict:
-        return {"lambda_align": self.lambda_align, "lambda_smooth": self.lambda_smooth,
-                "lambda_orth": self.lambda_orth}
-
-
-_PRESETS = {
-    "default": (0.65, 0.2, 0.15),
-    "alignment": (0.999, 0.0005, 0.0005),
-    "smoothness": (0.0005, 0.999, 0.0005),
-    "orthogonality": (0.0005, 0.0005, 0.999),
-}
-PRESETS = tuple(_PRESETS)
 
 
 # --------------------------------------------------------------------------- energy pieces
@@ -229,7 +247,26 @@ def alignment_terms(v: np.ndarray, kappa: np.ndarray):
 
 
 def smoothness_matrix(m: int, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray, diam: np.ndarray, d: int) -> sp.csr_matrix:
-    """Hermitian (m, m) matrix of ``sum_e D_e |y_f conj(e_f)^d - y_g conj(e_g)^d|^2``."""
+    """Hermitian matrix of the smoothness energy of one coefficient of degree ``d``.
+
+    Parameters
+    ----------
+    m : int
+        Number of faces.
+    EF : (e, 2) int
+        Interior edges' faces ``(f, g)``.
+    ef, eg : (e,) complex
+        Unit edge vector in the frames of ``f`` and ``g``.
+    diam : (e,) float
+        Diamond areas ``D_e``.
+    d : int
+        Degree: 4 for ``X0``, 2 for ``X2``.
+
+    Returns
+    -------
+    L : (m, m) complex CSR matrix
+        ``y^H L y = sum_e D_e |y_f conj(e_f)^d - y_g conj(e_g)^d|^2``.
+    """
     f, g = EF[:, 0], EF[:, 1]
     off = -diam * (ef ** d) * np.conj(eg ** d)
     rows = np.concatenate([f, g, f, g])
@@ -241,9 +278,27 @@ def smoothness_matrix(m: int, EF: np.ndarray, ef: np.ndarray, eg: np.ndarray, di
 def energies(X0, X2, *, area, v, kappa, EF, ef, eg, diam) -> dict:
     """The three energies of a PolyVector field, from their definitions.
 
+    Parameters
+    ----------
+    X0, X2 : (m,) complex
+        PolyVector coefficients per face.
+    area : (m,) float
+        Face areas.
+    v : (m, b) complex
+        Unit projected bones.
+    kappa : (m, b) float
+        ``c_{b,f} w_{b,f} A_f``.
+    EF : (e, 2) int
+        Interior edges' faces.
+    ef, eg : (e,) complex
+        Unit edge vector in both frames.
+    diam : (e,) float
+        Diamond areas ``D_e``.
+
     Returns
     -------
-    dict with ``alignment``, ``smoothness``, ``orthogonality`` (unweighted).
+    dict
+        ``alignment``, ``smoothness``, ``orthogonality`` (unweighted floats).
     """
     def abs2(z):
         return z.real * z.real + z.imag * z.imag
@@ -263,7 +318,23 @@ def energies(X0, X2, *, area, v, kappa, EF, ef, eg, diam) -> dict:
 
 @dataclass
 class SolveInfo:
-    mode: str  # "linear" or "eigen"
+    """How :func:`solve_polyvector` found the field.
+
+    Attributes
+    ----------
+    mode : {"linear", "eigen"}
+        ``linear``: the Hermitian system ``H x = g`` was solved; ``eigen``: no
+        alignment, the smoothest non-zero field (an eigenvector) was taken.
+    alignment_active : bool
+        ``lambda_align > 0`` and some bone confidence is positive.
+    regulariser : float
+        The Tikhonov weight ``tau`` added to every face.
+    eigenvalue : float or None
+        In ``eigen`` mode, the smoothness energy of the returned field
+        (``lambda_smooth`` times the smallest generalised eigenvalue).
+    """
+
+    mode: str
     alignment_active: bool
     regulariser: float
     eigenvalue: float | None = None
@@ -350,7 +421,20 @@ def solve_polyvector(params: FieldParams, *, area, v, kappa, EF, ef, eg) -> tupl
 
 
 def face_positions(m: int, EF: np.ndarray) -> np.ndarray:
-    """Position of every face in a fill-reducing order of the face adjacency graph."""
+    """Position of every face in a fill-reducing order of the face adjacency graph.
+
+    Parameters
+    ----------
+    m : int
+        Number of faces.
+    EF : (e, 2) int
+        Interior edges' faces (the graph's edges).
+
+    Returns
+    -------
+    pos : (m,) int
+        ``pos[f]`` is face ``f``'s place in the AMD order (identity without edges).
+    """
     if len(EF) == 0:
         return np.arange(m)
     order = graph_fill_reducing_order(EF[:, 0], EF[:, 1], m)
@@ -394,6 +478,17 @@ def _smoothest_x0(m, EF, ef, eg, diam, area, ls):
 def polyvector_roots(X0: np.ndarray, X2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The two directions ``u, v`` with ``X2 = -(u^2 + v^2)``, ``X0 = u^2 v^2``.
 
+    Parameters
+    ----------
+    X0, X2 : (m,) complex
+        PolyVector coefficients.
+
+    Returns
+    -------
+    u, v : (m,) complex
+
+    Notes
+    -----
     ``u^2, v^2`` are the roots of ``w^2 + X2 w + X0``; each direction is the
     principal square root (its sign is immaterial: the field holds ``+-u, +-v``).
     """
@@ -404,9 +499,20 @@ def polyvector_roots(X0: np.ndarray, X2: np.ndarray) -> tuple[np.ndarray, np.nda
 
 
 def ccw_vectors(u: np.ndarray, v: np.ndarray, return_angles: bool = False):
-    """The four vectors ``u, v, -u, -v`` (m, 4) sorted counter-clockwise by angle.
+    """The four vectors ``u, v, -u, -v`` sorted counter-clockwise by angle.
 
-    With ``return_angles`` also their angles (m, 4), ``np.angle`` of the result.
+    Parameters
+    ----------
+    u, v : (m,) complex
+    return_angles : bool
+        Also return the angles.
+
+    Returns
+    -------
+    Z : (m, 4) complex
+        Sorted by ``np.angle`` (ascending, in ``(-pi, pi]``).
+    angles : (m, 4) float
+        ``np.angle(Z)``, only with ``return_angles``.
     """
     Z = np.stack([u, v, -u, -v], axis=1)
     ang = np.angle(Z)

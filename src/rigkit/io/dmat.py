@@ -7,17 +7,48 @@ separated. Binary: first line ``0 0``, second line ``cols rows``, then
 
 from __future__ import annotations
 
+import io
+
 import numpy as np
 
 from rigkit.core.errors import InputError
-from rigkit.io._text import check_exists
-from rigkit.io.atomic import atomic_write
+from rigkit.io.atomic import write_output
+from rigkit.io.text import read_bytes, source_name
 
 
-def read_dmat(path) -> np.ndarray:
-    """Read a DMAT file (ASCII or binary) as a (rows, cols) float64 array."""
-    p = check_exists(path)
-    data = p.read_bytes()
+def read_dmat(src) -> np.ndarray:
+    """Read a DMAT matrix (ASCII or binary) as a (rows, cols) float64 array.
+
+    Parameters
+    ----------
+    src : str, path-like, bytes or file object
+        The DMAT file, its content, or an open file (text or binary; a
+        binary DMAT needs bytes or a binary file).
+
+    Returns
+    -------
+    A : (rows, cols) float64 array
+
+    Raises
+    ------
+    InputError
+        A missing or empty file, a bad header, too few or too many values,
+        a value that is not a number, NaN or infinite values; the message
+        names the file (or ``<bytes>``).
+
+    Examples
+    --------
+    >>> read_dmat(b"2 3\\n1 2 3 4 5 6\\n")  # cols rows, then column-major
+    array([[1., 4.],
+           [2., 5.],
+           [3., 6.]])
+    >>> read_dmat(b"2 3\\n1 2 3\\n")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: <bytes>: truncated DMAT: 3 values, expected 6
+    """
+    p = source_name(src)
+    data = read_bytes(src)
     nl = data.find(b"\n")
     if nl < 0:
         raise InputError("truncated DMAT: no header line", p)
@@ -59,17 +90,41 @@ def read_dmat(path) -> np.ndarray:
     return A
 
 
-def write_dmat(path, A, binary: bool = False) -> None:
-    """Write ``A`` (rows, cols) as DMAT, atomically."""
+def _dmat_data(A, binary: bool) -> bytes:
+    """The DMAT file of ``A`` as bytes (ASCII: 17 significant digits, so values read back exactly)."""
     A = np.asarray(A, dtype=np.float64)
     if A.ndim == 1:
         A = A[:, None]
     rows, cols = A.shape
     if binary:
-        with atomic_write(path, "wb") as fh:
-            fh.write(f"0 0\n{cols} {rows}\n".encode())
-            fh.write(np.ascontiguousarray(A.T).astype("<f8").tobytes())
-    else:
-        with atomic_write(path, "w") as fh:
-            fh.write(f"{cols} {rows}\n")
-            np.savetxt(fh, A.T.reshape(-1, 1), fmt="%.17g")
+        return f"0 0\n{cols} {rows}\n".encode() + np.ascontiguousarray(A.T).astype("<f8").tobytes()
+    buf = io.StringIO()
+    buf.write(f"{cols} {rows}\n")
+    np.savetxt(buf, A.T.reshape(-1, 1), fmt="%.17g")
+    return buf.getvalue().encode("ascii")
+
+
+def write_dmat(target, A, binary: bool = False) -> None:
+    """Write ``A`` (rows, cols) as a DMAT file: to a path atomically, or to an open file object.
+
+    Parameters
+    ----------
+    target : str, path-like or file object
+        Output path (replaced atomically) or a file object (written in place;
+        a binary DMAT needs a binary one).
+    A : (rows, cols) or (rows,) array
+    binary : bool
+        Write binary DMAT (``0 0`` line, then little-endian float64) instead
+        of ASCII (values with 17 significant digits, so they read back exactly).
+
+    Examples
+    --------
+    >>> import io
+    >>> buf = io.BytesIO()
+    >>> write_dmat(buf, [[0.1, 0.9], [0.25, 0.75]])
+    >>> read_dmat(buf.getvalue())
+    array([[0.1 , 0.9 ],
+           [0.25, 0.75]])
+    """
+    data = _dmat_data(A, binary)
+    write_output(target, data if binary else data.decode("ascii"))

@@ -30,14 +30,19 @@ from dataclasses import dataclass
 
 import numpy as np
 import pygltflib as g
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import point_segment_distances
 from rigkit.core.mesh import Mesh
 from rigkit.core.operators import vertex_normals
 from rigkit.core.rig import Rig, check_weights
 from rigkit.core.skeleton import Skeleton
-from rigkit.io._text import check_exists
-from rigkit.io.atomic import write_bytes_atomic
+from rigkit.core.transforms import quat_to_matrix
+from rigkit.io.atomic import write_output
+from rigkit.io.text import read_bytes, source_name
 
 #: glTF ``JOINTS_n`` are unsigned bytes or shorts, so bone indices stop here.
 MAX_BONES = 65535
@@ -121,13 +126,10 @@ def _safe_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     return N
 
 
-def _point_segment_d2(X: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """Squared distances (len(X), len(A)) from points to segments ``A-B``."""
-    D = B - A
-    t = np.einsum("nbk,bk->nb", X[:, None, :] - A[None], D) / np.maximum(np.einsum("bk,bk->b", D, D), 1e-300)
-    t = np.clip(t, 0.0, 1.0)
-    Q = A[None] + t[..., None] * D[None]
-    return np.einsum("nbk,nbk->nb", X[:, None, :] - Q, X[:, None, :] - Q)
+def _nearest_segment(X, A, B) -> np.ndarray:
+    """Index of the segment ``A-B`` nearest to each point; of equally near ones (to 1e-9 relative) the first."""
+    D = point_segment_distances(X, A, B)[0]
+    return np.argmax(D <= D.min(axis=1, keepdims=True) * (1 + 1e-9), axis=1)
 
 
 def skin_influences(mesh: Mesh, skeleton: Skeleton, W, k: int = MAX_INFLUENCES, source=None):
@@ -152,7 +154,20 @@ def skin_influences(mesh: Mesh, skeleton: Skeleton, W, k: int = MAX_INFLUENCES, 
         the largest entry).
     fallback : (n,) bool
         Vertices whose weights were all zero: they are bound fully to the
-        bone nearest to them (point-to-segment distance).
+        bone nearest to them (point-to-segment distance; of bones equally
+        near to a relative ``1e-9``, e.g. two bones meeting at the joint
+        nearest to the vertex, the first).
+
+    Examples
+    --------
+    >>> from rigkit.core.mesh import Mesh
+    >>> from rigkit.core.skeleton import Skeleton
+    >>> tet = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> chain = Skeleton([[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1], [1, 2]])
+    >>> W = [[1, 0], [0.25, 0.75], [0, 0], [1, 1]]  # vertex 2 has no weight
+    >>> joints, weights, fallback = skin_influences(tet, chain, W, k=2)
+    >>> joints.tolist(), weights.tolist(), fallback.tolist()
+    ([[0, 0], [1, 0], [0, 0], [0, 1]], [[1.0, 0.0], [0.75, 0.25], [1.0, 0.0], [0.5, 0.5]], [False, False, True, False])
     """
     W = check_weights(W, mesh.n_vertices, skeleton.n_bones, source)
     idx, w = Rig(mesh, skeleton, W).top_influences(k)
@@ -160,11 +175,9 @@ def skin_influences(mesh: Mesh, skeleton: Skeleton, W, k: int = MAX_INFLUENCES, 
     if fallback.any():
         C, BE = skeleton.C, skeleton.BE
         X = mesh.V[fallback]
-        step = max(1, 2**20 // skeleton.n_bones)  # bound the (points, bones, 3) temporaries
-        nearest = np.concatenate([
-            np.argmin(_point_segment_d2(X[i : i + step], C[BE[:, 0]], C[BE[:, 1]]), axis=1)
-            for i in range(0, len(X), step)
-        ])
+        step = max(1, 2**20 // skeleton.n_bones)  # bound the (points, bones) temporaries
+        nearest = np.concatenate([_nearest_segment(X[i : i + step], C[BE[:, 0]], C[BE[:, 1]])
+                                  for i in range(0, len(X), step)])
         idx[fallback] = 0
         idx[fallback, 0] = nearest
         w[fallback] = 0.0
@@ -193,14 +206,15 @@ def _check_skeleton_tree(tree, source) -> None:
         raise InputError("skeleton tree does not reach every bone", source)
 
 
-def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, morph_deltas=None,
+def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, morph_deltas=None,
               morph_names=None, name: str = "rigkit") -> None:
     """Write ``mesh`` as a binary glTF 2.0 file, optionally skinned and with morph targets.
 
     Parameters
     ----------
-    path : str or Path
-        Output ``.glb`` file, written atomically.
+    target : str, path-like or binary file object
+        Output ``.glb`` file, replaced atomically, or an open binary file
+        object (e.g. :class:`io.BytesIO`), written in place.
     mesh : Mesh
         Triangles ``mesh.F`` and positions ``mesh.V`` (stored as float32), with
         area-weighted vertex normals.
@@ -243,8 +257,23 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
     do not know the key ignore it (``extras`` is application data).
     Cycle bones of the skeleton (``skeleton.tree.cycle_bones``) become nodes
     too, children of the tree bone reaching their start joint.
+
+    Examples
+    --------
+    >>> import io
+    >>> from rigkit.core.mesh import Mesh
+    >>> from rigkit.core.skeleton import Skeleton
+    >>> tet = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> buf = io.BytesIO()
+    >>> write_glb(buf, tet, skeleton=Skeleton([[0, 0, 0], [0, 0, 1]], [[0, 1]]), W=[[1.0]] * 4)
+    >>> data = buf.getvalue()
+    >>> data[:4], len(data) % 4
+    (b'glTF', 0)
+    >>> g = read_glb(data)
+    >>> g.bone_names, g.bone_tails.tolist(), g.W.ravel().tolist()
+    (('bone0',), [[0.0, 0.0, 1.0]], [1.0, 1.0, 1.0, 1.0])
     """
-    source = str(path)
+    source = str(source_name(target))
     if not isinstance(mesh, Mesh):
         raise InputError(f"write_glb needs a rigkit Mesh, got {type(mesh).__name__}", source)
     if (skeleton is None) != (W is None):
@@ -256,9 +285,10 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
 
     gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="rigkit"))
     b = _Builder(gltf)
-    attrs = g.Attributes()
-    attrs.POSITION = b.add(V32, "VEC3", target=g.ARRAY_BUFFER, minmax=True)
-    attrs.NORMAL = b.add(_safe_normals(mesh.V, mesh.F), "VEC3", target=g.ARRAY_BUFFER)
+    attrs = {  # the primitive's attributes (g.Attributes fields)
+        "POSITION": b.add(V32, "VEC3", target=g.ARRAY_BUFFER, minmax=True),
+        "NORMAL": b.add(_safe_normals(mesh.V, mesh.F), "VEC3", target=g.ARRAY_BUFFER),
+    }
 
     nodes = [g.Node(name=f"{name}_mesh", mesh=0)]
     scene_nodes = [0]
@@ -293,8 +323,8 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
         ibm[:, 3, :3] = -heads  # column-major storage: the translation is the 4th column
         ibm_acc = b.add(ibm.astype(np.float32).reshape(nb, 16), "MAT4")
         jdtype = np.uint8 if nb <= 256 else np.uint16
-        attrs.JOINTS_0 = b.add(joints.astype(jdtype), "VEC4", target=g.ARRAY_BUFFER)
-        attrs.WEIGHTS_0 = b.add(weights, "VEC4", target=g.ARRAY_BUFFER)
+        attrs["JOINTS_0"] = b.add(joints.astype(jdtype), "VEC4", target=g.ARRAY_BUFFER)
+        attrs["WEIGHTS_0"] = b.add(weights, "VEC4", target=g.ARRAY_BUFFER)
         gltf.skins.append(g.Skin(name=f"{name}_skin", inverseBindMatrices=ibm_acc, skeleton=first - 1,
                                  joints=list(range(first, first + nb))))
         skin_index = 0
@@ -316,9 +346,7 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
             raise InputError(f"{len(target_names)} morph target names for {k} targets", source)
         D32 = D.astype(np.float32)
         for t in range(k):
-            ta = g.Attributes()
-            ta.POSITION = b.add(D32[t], "VEC3", target=g.ARRAY_BUFFER, minmax=True)
-            targets.append(ta)
+            targets.append(g.Attributes(POSITION=b.add(D32[t], "VEC3", target=g.ARRAY_BUFFER, minmax=True)))
     elif morph_names is not None:
         raise InputError("morph target names given without morph deltas", source)
 
@@ -326,19 +354,19 @@ def write_glb(path, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, mor
     itype = np.uint16 if n <= 65535 else np.uint32  # 65535 is primitive restart, so only below it
     indices = b.add(F.astype(itype).reshape(-1), "SCALAR", target=g.ELEMENT_ARRAY_BUFFER)
 
-    prim = g.Primitive(attributes=attrs, indices=indices, mode=g.TRIANGLES, targets=targets)
+    prim = g.Primitive(attributes=g.Attributes(**attrs), indices=indices, mode=g.TRIANGLES, targets=targets)
     gmesh = g.Mesh(name=name, primitives=[prim])
     if targets:
         gmesh.weights = [0.0] * len(targets)
         gmesh.extras = {"targetNames": target_names}
     gltf.meshes.append(gmesh)
     gltf.nodes = nodes
-    gltf.scenes = [g.Scene(name=name, nodes=scene_nodes)]
+    gltf.scenes.append(g.Scene(name=name, nodes=scene_nodes))
     gltf.scene = 0
     blob = b.blob()
-    gltf.buffers = [g.Buffer(byteLength=len(blob))]
+    gltf.buffers.append(g.Buffer(byteLength=len(blob)))
     text = gltf.to_json(separators=(",", ":"), allow_nan=False)
-    write_bytes_atomic(path, _pack_glb(text.encode("utf-8"), blob))
+    write_output(target, _pack_glb(text.encode("utf-8"), blob))
 
 
 # --------------------------------------------------------------------- reading
@@ -371,6 +399,14 @@ class GlbData:
         ``POSITION`` morph target displacements.
     morph_names : tuple of str
         Target names from ``mesh.extras.targetNames`` (``target<i>`` if absent).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> g = GlbData(V=np.zeros((3, 3)), F=np.array([[0, 1, 2]]), bone_names=(), bone_heads=np.zeros((0, 3)),
+    ...             bone_parents=np.zeros(0, np.int64), W=None, morph_deltas=None, morph_names=())
+    >>> g.bone_tails.shape, g.bone_tails_estimated.shape
+    ((0, 3), (0,))
     """
 
     V: np.ndarray
@@ -433,7 +469,7 @@ class _Reader:
             raise InputError(f"glTF refers to {key}[{i}], which does not exist", self.p)
         return items[i]
 
-    def _view(self, vi, offset, count, elem_bytes, comp_bytes):
+    def _view(self, vi, offset, count, elem_bytes):
         view = self._get("bufferViews", vi)
         if view.get("buffer", 0) != 0 or self.doc["buffers"][view.get("buffer", 0)].get("uri") is not None:
             raise InputError("only GLB-embedded buffers are supported", self.p)
@@ -454,7 +490,7 @@ class _Reader:
             raise InputError(f"accessor {ai} has an unknown component type or type", self.p) from None
         elem = dt.itemsize * width
         if "bufferView" in acc:
-            start, stride = self._view(acc["bufferView"], acc.get("byteOffset", 0), count, elem, dt.itemsize)
+            start, stride = self._view(acc["bufferView"], acc.get("byteOffset", 0), count, elem)
             if stride == elem:
                 out = np.frombuffer(self.blob, dtype=dt, count=count * width, offset=start).reshape(count, width)
             else:
@@ -469,9 +505,9 @@ class _Reader:
             sc = int(sparse["count"])
             ii, vv = sparse["indices"], sparse["values"]
             idt = _COMPONENT[ii["componentType"]]
-            s0, _ = self._view(ii["bufferView"], ii.get("byteOffset", 0), sc, idt.itemsize, idt.itemsize)
+            s0, _ = self._view(ii["bufferView"], ii.get("byteOffset", 0), sc, idt.itemsize)
             idx = np.frombuffer(self.blob, dtype=idt, count=sc, offset=s0).astype(np.int64)
-            s1, _ = self._view(vv["bufferView"], vv.get("byteOffset", 0), sc, elem, dt.itemsize)
+            s1, _ = self._view(vv["bufferView"], vv.get("byteOffset", 0), sc, elem)
             vals = np.frombuffer(self.blob, dtype=dt, count=sc * width, offset=s1).reshape(sc, width)
             if len(idx) and (idx.min() < 0 or idx.max() >= count):
                 raise InputError(f"sparse accessor {ai} has an index out of range", self.p)
@@ -486,23 +522,19 @@ def _node_matrix(node: dict) -> np.ndarray:
     if "matrix" in node:
         return np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
     M = np.eye(4)
-    x, y, z, w = node.get("rotation", [0.0, 0.0, 0.0, 1.0])
-    R = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+    R = quat_to_matrix(node.get("rotation", [0.0, 0.0, 0.0, 1.0]))
     M[:3, :3] = R * np.asarray(node.get("scale", [1.0, 1.0, 1.0]))[None, :]
     M[:3, 3] = node.get("translation", [0.0, 0.0, 0.0])
     return M
 
 
-def read_glb(path) -> GlbData:
+def read_glb(src) -> GlbData:
     """Read a GLB file: the first mesh, its skin (if any) and morph targets.
 
     Parameters
     ----------
-    path : str or Path
+    src : str, path-like, bytes or binary file object
+        The ``.glb`` file, its content, or an open binary file.
 
     Returns
     -------
@@ -519,9 +551,24 @@ def read_glb(path) -> GlbData:
     All triangle primitives of the first mesh are concatenated (vertices are
     not merged between primitives). The skin is the one of the first node
     that instances that mesh with a skin.
+
+    Examples
+    --------
+    >>> import io
+    >>> from rigkit.core.mesh import Mesh
+    >>> tet = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> buf = io.BytesIO()
+    >>> write_glb(buf, tet, morph_deltas=[[0, 0, 0.5]] * 4, morph_names=["up"])
+    >>> g = read_glb(io.BytesIO(buf.getvalue()))  # bytes or a path work the same
+    >>> g.F.tolist() == tet.F.tolist(), g.morph_names, g.morph_deltas[0, 3].tolist(), g.W
+    (True, ('up',), [0.0, 0.0, 0.5], None)
+    >>> read_glb(b"solid cube")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: <bytes>: not a binary glTF (GLB) file: no 'glTF' magic
     """
-    p = check_exists(path)
-    data = p.read_bytes()
+    p = source_name(src)
+    data = read_bytes(src)
     doc, blob = _parse_container(data, p)
     try:
         return _read_doc(doc, blob, p)
@@ -696,6 +743,14 @@ def estimate_bone_tails(heads, parents, V, W=None) -> np.ndarray:
         vertices it dominates in ``W`` (at least 3 of them); otherwise along
         its parent's direction (towards the mesh centre for a lone root), at
         80 % of the mesh's reach in that direction.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0, 0, 0], [0, 1, 0], [0, 2, 0], [0, 3, 0]], float)
+    >>> heads, parents = [[0, 0, 0], [0, 1, 0]], [-1, 0]  # a root bone and its leaf child
+    >>> estimate_bone_tails(heads, parents, V).tolist()  # the root ends at the child; the leaf at 80 % of the reach
+    [[0.0, 1.0, 0.0], [0.0, 2.6, 0.0]]
     """
     heads = np.asarray(heads, dtype=np.float64).reshape(-1, 3)
     parents = np.asarray(parents, dtype=np.int64).reshape(-1)
@@ -728,3 +783,61 @@ def estimate_bone_tails(heads, parents, V, W=None) -> np.ndarray:
         reach = float(((V - h) @ d).max()) if len(V) else 0.0
         tails[i] = h + 0.8 * max(reach, 1e-3 * diag) * d
     return tails
+
+
+def skeleton_from_glb(heads, parents, mesh, source, W=None, tails=None) -> Skeleton:
+    """The skeleton of a glTF skin: one bone per skin joint node, from its head to its tail.
+
+    Parameters
+    ----------
+    heads, parents : (b, 3), (b,) arrays
+        :attr:`GlbData.bone_heads` / :attr:`GlbData.bone_parents`.
+    mesh : Mesh
+        The skinned mesh (for tail estimates and the merge tolerance).
+    source : str
+        Name used in error messages.
+    W : (n, b) array, optional
+        The file's weights (for tail estimates).
+    tails : (b, 3) array, optional
+        The bones' end points (:attr:`GlbData.bone_tails`, exact for files
+        written by :func:`write_glb`). Without them, a bone ends at its first
+        child's head and a leaf bone's tip is estimated
+        (:func:`estimate_bone_tails`).
+
+    Returns
+    -------
+    Skeleton
+        Bones in the skin's order (so the file's weights apply unchanged);
+        heads and tails closer than ``1e-9`` of the mesh's diagonal are one
+        joint, numbered in order of first appearance.
+
+    Examples
+    --------
+    >>> from rigkit.core.mesh import Mesh
+    >>> tet = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> heads, parents, tails = [[0, 0, 0], [0, 0, 0.5]], [-1, 0], [[0, 0, 0.5], [0, 0, 1]]
+    >>> s = skeleton_from_glb(heads, parents, tet, "m.glb", tails=tails)
+    >>> s.C.tolist(), s.BE.tolist()  # the shared joint is one joint
+    ([[0.0, 0.0, 0.0], [0.0, 0.0, 0.5], [0.0, 0.0, 1.0]], [[0, 1], [1, 2]])
+    """
+    heads = np.asarray(heads, dtype=np.float64).reshape(-1, 3)
+    b = len(heads)
+    if tails is None:
+        tails = estimate_bone_tails(heads, parents, mesh.V, W)
+    tails = np.asarray(tails, dtype=np.float64).reshape(b, 3)
+    tol = 1e-9 * max(mesh.bbox_diagonal, 1e-300)
+    P = np.empty((2 * b, 3))
+    P[0::2], P[1::2] = heads, tails
+    # coincident points (within tol, transitively) are one joint
+    pairs = cKDTree(P).query_pairs(tol, output_type="ndarray") if b else np.zeros((0, 2), int)
+    label = np.arange(2 * b)
+    if len(pairs):
+        A = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(2 * b, 2 * b))
+        label = connected_components(A, directed=False)[1]
+    _, first, inv = np.unique(label, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # joints numbered by first appearance
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    C = P[first[order]]
+    BE = rank[inv].reshape(b, 2)
+    return Skeleton(C, BE, source=source)

@@ -1,24 +1,29 @@
 """Surface and tet mesh files: OBJ, OFF (own readers, polygons kept), PLY, STL
 (through trimesh) and MEDIT ``.mesh`` tetrahedra.
 
-Every reader returns a validated :class:`~rigkit.core.Mesh` or raises
-:class:`~rigkit.core.InputError` naming the file. Polygons are fan
+Every reader takes a path, the file's bytes or an open file object
+(:mod:`rigkit.io.text`) and returns a validated :class:`~rigkit.core.Mesh`,
+or raises :class:`~rigkit.core.InputError` naming the file (``<bytes>`` or
+the file object's name otherwise). The format comes from the file name's
+suffix, or from ``format=`` when there is no name. Polygons are fan
 triangulated for computation and kept (``Mesh.polygons``) so writers can put
-them back.
+them back. Writers take a path (replaced atomically) or a file object.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+import io
 
 import numpy as np
 
 from rigkit.core.errors import InputError, with_source
 from rigkit.core.mesh import Mesh
-from rigkit.io._text import check_exists, read_text
-from rigkit.io.atomic import atomic_write
+from rigkit.io.atomic import write_output
+from rigkit.io.text import read_bytes, read_text, source_name, source_suffix
 
 MESH_SUFFIXES = (".obj", ".off", ".ply", ".stl", ".mesh")
+#: the formats :func:`write_mesh` writes
+WRITE_SUFFIXES = (".obj", ".off", ".ply", ".stl")
 
 
 def _triangulate(polys: list, source) -> tuple[np.ndarray, np.ndarray]:
@@ -60,8 +65,9 @@ def _make_mesh(V, polys, source, base: int = 1) -> Mesh:
     return Mesh(V, F, polygons, None if polygons is None else owner, source=str(source))
 
 
-def _read_obj(path) -> Mesh:
-    text = read_text(path)
+def _read_obj(src) -> Mesh:
+    path = source_name(src)
+    text = read_text(src)
     vlines, polys, seen = [], [], []
     for ln in text.splitlines():
         if ln.startswith("v "):
@@ -93,8 +99,9 @@ def _read_obj(path) -> Mesh:
     return _make_mesh(V, fixed, path)
 
 
-def _read_off(path) -> Mesh:
-    text = read_text(path)
+def _read_off(src) -> Mesh:
+    path = source_name(src)
+    text = read_text(src)
     lines = [ln.split("#", 1)[0].strip() for ln in text.splitlines()]
     lines = [ln for ln in lines if ln]
     if not lines or not lines[0].upper().endswith("OFF") and not lines[0].upper().startswith("OFF"):
@@ -131,18 +138,19 @@ def _read_off(path) -> Mesh:
     return _make_mesh(V.reshape(-1, 3), polys, path, base=0)
 
 
-def _read_trimesh(path) -> Mesh:
-    import trimesh
+def _read_trimesh(src, suffix: str) -> Mesh:
+    import trimesh  # deferred: trimesh takes about 0.3 s to import and only PLY/STL need it
 
-    p = check_exists(path)
+    p = source_name(src)
+    data = read_bytes(src)
     try:
-        tm = trimesh.load(str(p), process=False, force="mesh")
+        tm = trimesh.load(io.BytesIO(data), file_type=suffix[1:], process=False, force="mesh")
     except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
         raise InputError(f"cannot read mesh: {exc}", p) from None
     V, F = np.asarray(tm.vertices), np.asarray(tm.faces)
     if len(F) == 0:
         raise InputError("mesh has no faces (empty or truncated file)", p)
-    if p.suffix.lower() == ".stl" and np.isfinite(V).all():
+    if suffix == ".stl" and np.isfinite(V).all():
         # STL is a triangle soup: merge exactly coincident corners (first-occurrence order)
         _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)
         order = np.argsort(first)
@@ -155,79 +163,180 @@ def _read_trimesh(path) -> Mesh:
         raise with_source(err, p) from None
 
 
-def read_mesh(path) -> Mesh:
+def _format(src, format, allowed, unknown: str) -> str:
+    """The format suffix (``".obj"``) of an input or output: ``format`` if given, else its name's suffix.
+
+    ``unknown`` is the message for a suffix not in ``allowed``, formatted with ``suffix``.
+    """
+    name = source_name(src)
+    if format is not None:
+        suffix = "." + str(format).lower().lstrip(".")
+    elif isinstance(name, str) and name.startswith("<"):
+        raise InputError("no file name to tell the mesh format from: pass format= "
+                         f"({', '.join(repr(s[1:]) for s in allowed)})", name)
+    else:
+        suffix = source_suffix(src)
+    if suffix not in allowed:
+        raise InputError(unknown.format(suffix=suffix), name)
+    return suffix
+
+
+def read_mesh(src, *, format: str | None = None) -> Mesh:
     """Read a triangle/polygon surface mesh (OBJ, OFF, PLY, STL; MEDIT gives its boundary).
 
     Parameters
     ----------
-    path : str or Path
+    src : str, path-like, bytes or file object
+        The mesh file, its content, or an open file (text or binary; PLY
+        and STL need bytes or a binary file when they are binary).
+    format : str, optional
+        ``"obj"``, ``"off"``, ``"ply"``, ``"stl"`` or ``"mesh"``; needed when
+        ``src`` has no file name (bytes, an unnamed file object), else the
+        name's suffix decides.
 
     Returns
     -------
     Mesh
         Validated; quads and n-gons are fan-triangulated and kept in
-        ``mesh.polygons``.
+        ``mesh.polygons``; ``mesh.source`` names the input.
+
+    Raises
+    ------
+    InputError
+        A missing or empty file, an unknown format, a malformed file, or a
+        mesh that is not valid (no faces, indices out of range, NaNs ...);
+        the message names the file (or ``<bytes>``).
+
+    Examples
+    --------
+    >>> tet = b"v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nv 0 0 1\\nf 1 3 2\\nf 1 2 4\\nf 1 4 3\\nf 2 3 4\\n"
+    >>> m = read_mesh(tet, format="obj")
+    >>> m.n_vertices, m.n_faces, m.F[0].tolist()
+    (4, 4, [0, 2, 1])
+    >>> read_mesh(b"OFF\\n3 1 0\\n0 0 0\\n1 0 0\\n0 1 0\\n3 0 1 5\\n", format="off")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: <bytes>: face 0 has vertex index 5 out of range 0..2
     """
-    suffix = Path(path).suffix.lower()
+    suffix = _format(src, format, MESH_SUFFIXES,
+                     "unknown mesh format {suffix!r}; expected one of " + ", ".join(MESH_SUFFIXES))
     if suffix == ".obj":
-        return _read_obj(path)
+        return _read_obj(src)
     if suffix == ".off":
-        return _read_off(path)
+        return _read_off(src)
     if suffix in (".ply", ".stl"):
-        return _read_trimesh(path)
-    if suffix == ".mesh":
-        V, T, F = read_medit(path)
-        if len(F) == 0:
-            raise InputError("MEDIT file has no boundary triangles", path)
-        used = np.unique(F)
-        remap = np.full(len(V), -1)
-        remap[used] = np.arange(len(used))
-        return Mesh(V[used], remap[F], source=str(path))
-    raise InputError(f"unknown mesh format {suffix!r}; expected one of {', '.join(MESH_SUFFIXES)}", path)
+        return _read_trimesh(src, suffix)
+    path = source_name(src)
+    V, T, F = read_medit(src)
+    if len(F) == 0:
+        raise InputError("MEDIT file has no boundary triangles", path)
+    used = np.unique(F)
+    remap = np.full(len(V), -1)
+    remap[used] = np.arange(len(used))
+    return Mesh(V[used], remap[F], source=str(path))
 
 
 def _fmt_rows(A, fmt: str) -> str:
     return "\n".join(fmt % tuple(r) for r in A.tolist())
 
 
-def write_mesh(path, mesh: Mesh, V=None) -> None:
-    """Write ``mesh`` (optionally with new positions ``V``) atomically.
+def write_mesh(target, mesh: Mesh, V=None, *, format: str | None = None) -> None:
+    """Write ``mesh`` (optionally with new positions ``V``): to a path atomically, or to a file object.
 
-    OBJ and OFF keep the original polygons; PLY and STL are written by trimesh.
+    Parameters
+    ----------
+    target : str, path-like or file object
+        Output path (replaced atomically) or an open file object (written in
+        place; PLY and STL need a binary one).
+    mesh : Mesh
+    V : (n, 3) array, optional
+        Positions to write instead of ``mesh.V`` (e.g. a posed mesh).
+    format : str, optional
+        ``"obj"``, ``"off"``, ``"ply"`` or ``"stl"``; needed when ``target``
+        has no file name, else the name's suffix decides.
+
+    Raises
+    ------
+    InputError
+        ``V`` of the wrong shape or not finite, or an unknown format.
+
+    Notes
+    -----
+    OBJ and OFF keep the original polygons and write positions with 9
+    significant digits; PLY and STL (triangles only) are written by trimesh.
+
+    Examples
+    --------
+    >>> import io
+    >>> quad = read_mesh(b"v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4\\n", format="obj")
+    >>> buf = io.StringIO()
+    >>> write_mesh(buf, quad, format="off")
+    >>> print(buf.getvalue(), end="")
+    OFF
+    4 1 0
+    0 0 0
+    1 0 0
+    1 1 0
+    0 1 0
+    4 0 1 2 3
+    >>> read_mesh(buf.getvalue().encode(), format="off").n_faces
+    2
     """
+    path = source_name(target)
     V = mesh.V if V is None else np.asarray(V, dtype=np.float64)
     if V.shape != mesh.V.shape:
         raise InputError(f"new vertex positions have shape {V.shape}, the mesh has {mesh.V.shape}", path)
     if not np.isfinite(V).all():
         raise InputError("new vertex positions contain NaN or infinite values", path)
-    suffix = Path(path).suffix.lower()
+    suffix = _format(target, format, WRITE_SUFFIXES, "cannot write mesh format {suffix!r}; use .obj, .off, .ply or .stl")
     polys = mesh.polygon_faces()
     if suffix == ".obj":
-        with atomic_write(path, "w") as fh:
-            fh.write("# written by rigkit\n")
-            fh.write(_fmt_rows(V, "v %.9g %.9g %.9g") + "\n")
-            if mesh.polygons is None:
-                fh.write(_fmt_rows(mesh.F + 1, "f %d %d %d") + "\n")
-            else:
-                fh.write("\n".join("f " + " ".join(str(i + 1) for i in p) for p in polys) + "\n")
+        parts = ["# written by rigkit\n", _fmt_rows(V, "v %.9g %.9g %.9g") + "\n"]
+        if mesh.polygons is None:
+            parts.append(_fmt_rows(mesh.F + 1, "f %d %d %d") + "\n")
+        else:
+            parts.append("\n".join("f " + " ".join(str(i + 1) for i in p) for p in polys) + "\n")
+        write_output(target, "".join(parts))
     elif suffix == ".off":
-        with atomic_write(path, "w") as fh:
-            fh.write(f"OFF\n{len(V)} {len(polys)} 0\n")
-            fh.write(_fmt_rows(V, "%.9g %.9g %.9g") + "\n")
-            fh.write("\n".join(f"{len(p)} " + " ".join(str(i) for i in p) for p in polys) + "\n")
-    elif suffix in (".ply", ".stl"):
-        import trimesh
+        write_output(target, f"OFF\n{len(V)} {len(polys)} 0\n" + _fmt_rows(V, "%.9g %.9g %.9g") + "\n"
+                     + "\n".join(f"{len(p)} " + " ".join(str(i) for i in p) for p in polys) + "\n")
+    else:
+        import trimesh  # deferred: trimesh takes about 0.3 s to import and only PLY/STL need it
 
         data = trimesh.Trimesh(V, mesh.F, process=False).export(file_type=suffix[1:])
-        with atomic_write(path, "wb") as fh:
-            fh.write(data if isinstance(data, bytes) else data.encode())
-    else:
-        raise InputError(f"cannot write mesh format {suffix!r}; use .obj, .off, .ply or .stl", path)
+        write_output(target, data if isinstance(data, bytes) else data.encode())
 
 
-def read_medit(path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Read a MEDIT ``.mesh`` file: vertices (n,3), tets (k,4), triangles (m,3), 0-based."""
-    text = read_text(path)
+def read_medit(src) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Read a MEDIT ``.mesh`` file: vertices, tetrahedra and triangles, 0-based.
+
+    Parameters
+    ----------
+    src : str, path-like, bytes or file object
+
+    Returns
+    -------
+    V : (n, 3) float64
+    T : (k, 4) int64
+        Tetrahedra (empty when the file has none).
+    F : (m, 3) int64
+        Triangles (empty when the file has none).
+
+    Raises
+    ------
+    InputError
+        A missing or empty file, a truncated block, a value that is not a
+        number, no vertices, or an index out of range.
+
+    Examples
+    --------
+    >>> V, T, F = read_medit(b"MeshVersionFormatted 1 Dimension 3 Vertices 4 0 0 0 0 1 0 0 0 0 1 0 0 "
+    ...                      b"0 0 1 0 Tetrahedra 1 1 2 3 4 0 End")
+    >>> V.shape, T.tolist(), F.shape
+    ((4, 3), [[0, 1, 2, 3]], (0, 3))
+    """
+    path = source_name(src)
+    text = read_text(src)
     toks = text.split()
     out = {"vertices": None, "tetrahedra": np.zeros((0, 4), np.int64), "triangles": np.zeros((0, 3), np.int64)}
     width = {"vertices": 4, "tetrahedra": 5, "triangles": 4}
@@ -263,13 +372,31 @@ def read_medit(path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return V, out["tetrahedra"], out["triangles"]
 
 
-def write_medit(path, V, T, F=None) -> None:
-    """Write vertices, tets and (optionally) triangles as MEDIT ASCII, atomically."""
+def write_medit(target, V, T, F=None) -> None:
+    """Write vertices, tets and (optionally) triangles as MEDIT ASCII: to a path atomically, or a file object.
+
+    Parameters
+    ----------
+    target : str, path-like or file object
+    V : (n, 3) array
+        Written with 17 significant digits (read back exactly).
+    T : (k, 4) int array
+        Tetrahedra, 0-based.
+    F : (m, 3) int array, optional
+        Boundary triangles, 0-based.
+
+    Examples
+    --------
+    >>> import io
+    >>> buf = io.BytesIO()
+    >>> write_medit(buf, [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 1, 2, 3]])
+    >>> read_medit(buf.getvalue())[1].tolist()
+    [[0, 1, 2, 3]]
+    """
     V, T = np.asarray(V, float), np.asarray(T, np.int64)
-    with atomic_write(path, "w") as fh:
-        fh.write("MeshVersionFormatted 1\nDimension 3\n")
-        fh.write(f"Vertices\n{len(V)}\n" + _fmt_rows(V, "%.17g %.17g %.17g 0") + "\n")
-        if F is not None and len(F):
-            fh.write(f"Triangles\n{len(F)}\n" + _fmt_rows(np.asarray(F) + 1, "%d %d %d 0") + "\n")
-        fh.write(f"Tetrahedra\n{len(T)}\n" + _fmt_rows(T + 1, "%d %d %d %d 0") + "\n")
-        fh.write("End\n")
+    parts = ["MeshVersionFormatted 1\nDimension 3\n", f"Vertices\n{len(V)}\n" + _fmt_rows(V, "%.17g %.17g %.17g 0") + "\n"]
+    if F is not None and len(F):
+        parts.append(f"Triangles\n{len(F)}\n" + _fmt_rows(np.asarray(F) + 1, "%d %d %d 0") + "\n")
+    parts.append(f"Tetrahedra\n{len(T)}\n" + _fmt_rows(T + 1, "%d %d %d %d 0") + "\n")
+    parts.append("End\n")
+    write_output(target, "".join(parts))

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from rigkit.core.errors import InputError
 from rigkit.core.params import from_mapping
-from rigkit.io._text import read_text
+from rigkit.io.text import read_text
 
 
 def load_settings(path, cls):
@@ -48,6 +48,20 @@ def load_settings(path, cls):
     -----
     Integers are accepted for ``float`` fields; booleans are not accepted as
     numbers. Nested dataclasses are not supported.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from dataclasses import dataclass
+    >>> @dataclass(frozen=True)
+    ... class P:
+    ...     beta: float = 0.1
+    ...     iterations: int = 3
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     f = pathlib.Path(d) / "s.toml"
+    ...     _ = f.write_text("beta = 0.05\\n")
+    ...     load_settings(f, P)
+    P(beta=0.05, iterations=3)
     """
     p = Path(path)
     suffix = p.suffix.lower()

@@ -13,13 +13,43 @@ import numpy as np
 
 from rigkit.core.errors import InputError
 from rigkit.core.skeleton import Skeleton
-from rigkit.io._text import read_text
-from rigkit.io.atomic import atomic_write
+from rigkit.io.atomic import write_output
+from rigkit.io.text import read_text, source_name
 
 
-def read_tgf(path) -> Skeleton:
-    """Read a TGF file into a :class:`~rigkit.core.Skeleton`."""
-    text = read_text(path)
+def read_tgf(src) -> Skeleton:
+    """Read a TGF skeleton into a :class:`~rigkit.core.Skeleton`.
+
+    Parameters
+    ----------
+    src : str, path-like, bytes or file object
+        The TGF file, its content, or an open file (text or binary).
+
+    Returns
+    -------
+    Skeleton
+        Joints ``C`` from the vertex lines, bones ``BE`` (0-based) from the
+        edge lines that are bones; ``source`` names the input.
+
+    Raises
+    ------
+    InputError
+        A missing or empty file, no ``#`` line, a bad joint or edge line, an
+        edge naming a joint that does not exist, no joints or no bones; the
+        message names the file (or ``<bytes>``).
+
+    Examples
+    --------
+    >>> s = read_tgf(b"1 0 0 0\\n2 0 1 0\\n3 0 2 0\\n#\\n1 2\\n2 3\\n#\\n")
+    >>> s.C.tolist(), s.BE.tolist()
+    ([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 2.0, 0.0]], [[0, 1], [1, 2]])
+    >>> read_tgf(b"1 0 0 0\\n#\\n1 2\\n")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: <bytes>: edge 1 2 names joint 2, but joints are 1..1
+    """
+    path = source_name(src)
+    text = read_text(src)
     lines = [ln.strip() for ln in text.splitlines()]
     lines = [ln for ln in lines if ln]
     try:
@@ -63,12 +93,35 @@ def read_tgf(path) -> Skeleton:
     return Skeleton(C, np.asarray(BE, dtype=np.int64), source=str(path))
 
 
-def write_tgf(path, skeleton: Skeleton) -> None:
-    """Write a skeleton as 7-column TGF (all edges bones), atomically."""
-    with atomic_write(path, "w") as fh:
-        for i, c in enumerate(skeleton.C):
-            fh.write(f"{i + 1} {c[0]:.17g} {c[1]:.17g} {c[2]:.17g}\n")
-        fh.write("#\n")
-        for a, b in skeleton.BE:
-            fh.write(f"{a + 1} {b + 1} 1 0 0 0 0\n")
-        fh.write("#\n")
+def write_tgf(target, skeleton: Skeleton) -> None:
+    """Write a skeleton as 7-column TGF (every edge a bone): to a path atomically, or to a file object.
+
+    Parameters
+    ----------
+    target : str, path-like or file object
+        Output path (replaced atomically) or an open file object, text or
+        binary (written in place).
+    skeleton : Skeleton
+        Joints are written with 17 significant digits, so they read back
+        exactly.
+
+    Examples
+    --------
+    >>> import io
+    >>> from rigkit.core.skeleton import Skeleton
+    >>> buf = io.StringIO()
+    >>> write_tgf(buf, Skeleton([[0, 0, 0], [0, 0.5, 0]], [[0, 1]]))
+    >>> print(buf.getvalue(), end="")
+    1 0 0 0
+    2 0 0.5 0
+    #
+    1 2 1 0 0 0 0
+    #
+    >>> read_tgf(buf.getvalue().encode()).C[1].tolist()
+    [0.0, 0.5, 0.0]
+    """
+    lines = [f"{i + 1} {c[0]:.17g} {c[1]:.17g} {c[2]:.17g}\n" for i, c in enumerate(skeleton.C)]
+    lines.append("#\n")
+    lines += [f"{a + 1} {b + 1} 1 0 0 0 0\n" for a, b in skeleton.BE]
+    lines.append("#\n")
+    write_output(target, "".join(lines))

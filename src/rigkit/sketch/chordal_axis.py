@@ -43,6 +43,34 @@ class ChordalAxis:
     chords: np.ndarray
 
 
+def doubled_signed_areas(X: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """Twice the signed areas (t,) of the planar triangles ``T`` (t, 3) over points ``X`` (n, 2); > 0 counter-clockwise.
+
+    Examples
+    --------
+    >>> X = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    >>> doubled_signed_areas(X, np.array([[0, 1, 2], [0, 2, 1]])).tolist()
+    [1.0, -1.0]
+    """
+    a, b, c = X[T[:, 0]], X[T[:, 1]], X[T[:, 2]]
+    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+
+
+def orient_ccw(X: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """``T`` (t, 3) with every clockwise triangle's corners reversed, so all run counter-clockwise (a copy).
+
+    Examples
+    --------
+    >>> X = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    >>> orient_ccw(X, np.array([[0, 2, 1]])).tolist()
+    [[1, 2, 0]]
+    """
+    T = np.array(T, dtype=np.int64)
+    cw = doubled_signed_areas(X, T) < 0
+    T[cw] = T[cw][:, ::-1]
+    return T
+
+
 def constrained_delaunay(P: np.ndarray) -> np.ndarray:
     """Constrained Delaunay triangles of the simple polygon ``P`` (no new vertices)."""
     import gpytoolbox as gpy
@@ -52,12 +80,7 @@ def constrained_delaunay(P: np.ndarray) -> np.ndarray:
     V2, F = gpy.triangulate_polygon(np.ascontiguousarray(P), E, a=0.0, q=0.0, steiner=False)
     if len(V2) != n or not np.allclose(V2, P):
         raise RuntimeError("constrained Delaunay triangulation added vertices")
-    F = np.asarray(F, dtype=np.int64)
-    # orient counter-clockwise
-    a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
-    cr = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-    F[cr < 0] = F[cr < 0][:, ::-1]
-    return F
+    return orient_ccw(P, F)
 
 
 def chordal_axis(P: np.ndarray, iterations: int = 10, rate: float = 0.5, radius: str = "distance") -> ChordalAxis:

@@ -9,10 +9,13 @@ inflation need.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
+from rigkit.sketch.chordal_axis import points_in_polygon
 
 #: the gap between a stroke's ends, as a fraction of its length, above which it is "open"
 OPEN_GAP_FRACTION = 0.2
@@ -214,8 +217,6 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
 
 def _min_nonadjacent_gap(Q: np.ndarray) -> float:
     """Smallest distance between vertices more than 3 steps apart along the outline."""
-    from scipy.spatial import cKDTree
-
     n = len(Q)
     tree = cKDTree(Q)
     d, idx = tree.query(Q, k=min(8, n))
@@ -232,8 +233,6 @@ def read_cdt_outline(path) -> list[np.ndarray]:
 
     Returns the closed loops as (k, 2) arrays, in file order of their first vertex.
     """
-    from pathlib import Path
-
     path = Path(path)
     try:
         tokens = path.read_text().split()
@@ -283,8 +282,6 @@ def stroke_from_loops(loops, source="outline") -> np.ndarray:
     if len(loops) == 0:
         raise InputError("outline has no closed loop", source)
     if len(loops) > 1:
-        from rigkit.sketch.chordal_axis import points_in_polygon
-
         outer = max(loops, key=lambda L: abs(signed_area(L)))
         inside = sum(bool(points_in_polygon(L[:1], outer)[0]) for L in loops if L is not outer)
         what = f"{inside} hole(s) inside its outer loop" if inside else "several separate loops"

@@ -21,20 +21,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import mean_edge_length, winding_number
 from rigkit.core.mesh import Mesh
-from rigkit.core.operators import winding_number
 from rigkit.core.skeleton import Skeleton
+from rigkit.core.topology import edges, half_edges, is_closed_manifold
+from rigkit.sketch.chordal_axis import orient_ccw, points_in_polygon
+from rigkit.sketch.contour import signed_area
+from rigkit.sketch.part import Canvas, Part, SketchParams
+from rigkit.sketch.surface import grow_ring, smooth_vertices
+from rigkit.sketch.weights import harmonic_fill
 
 
 @dataclass(frozen=True)
 class Plane:
+    """A cutting plane: a point on it, its unit normal, and the stroke line's ends (world)."""
+
     origin: np.ndarray
     normal: np.ndarray
     a: np.ndarray  # stroke line ends (world)
     b: np.ndarray
 
 
-def cutting_plane(stroke, canvas, R) -> Plane:
+def cutting_plane(stroke, canvas: Canvas, R) -> Plane:
     """The plane through the stroke's first and last points and the view direction."""
     P = np.asarray(stroke, dtype=np.float64)
     if len(P) < 2:
@@ -50,7 +58,7 @@ def cutting_plane(stroke, canvas, R) -> Plane:
 
 def _loops(F):
     """Boundary loops (lists of vertex ids, in half-edge order) of an open mesh."""
-    he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    he = half_edges(F)
     n = int(F.max()) + 1
     key = he[:, 0] * n + he[:, 1]
     rev = he[:, 1] * n + he[:, 0]
@@ -79,9 +87,6 @@ def _patch(V, F, loops, normal_out, h):
     """Close planar boundary loops with CDT patches; returns new V, F and the patch vertex mask."""
     import gpytoolbox as gpy
 
-    from rigkit.sketch.chordal_axis import points_in_polygon
-    from rigkit.sketch.contour import signed_area
-
     e1 = np.cross(normal_out, [1.0, 0, 0])
     if np.linalg.norm(e1) < 0.1:
         e1 = np.cross(normal_out, [0, 1.0, 0])
@@ -106,9 +111,7 @@ def _patch(V, F, loops, normal_out, h):
         T = np.asarray(T, dtype=np.int64)
         if len(U) < k or not np.allclose(U[:k], P2):
             raise InputError("the cut section could not be triangulated; cut elsewhere", "cut stroke")
-        a, b, c = U[T[:, 0]], U[T[:, 1]], U[T[:, 2]]
-        cr = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-        T[cr < 0] = T[cr < 0][:, ::-1]
+        T = orient_ccw(U, T)
         if signed_area(P2) > 0:  # loop runs like the CCW faces: cap must run against it
             T = T[:, ::-1]
         ids = np.concatenate([np.asarray(loop), nv + np.arange(len(U) - k)])
@@ -125,39 +128,19 @@ def _patch(V, F, loops, normal_out, h):
     return Vn, np.vstack(Fs), mask
 
 
-def _smooth(V, F, move, iterations, rate=0.5):
-    from rigkit.sketch.inflate import _uniform_average
+def cut_part(part: Part, plane: Plane, params: SketchParams):
+    """Both pieces of ``part`` cut by ``plane`` (a tuple of two Parts), or None if the plane misses it.
 
-    if iterations <= 0 or not move.any():
-        return V
-    Avg = _uniform_average(F, len(V))
-    V = V.copy()
-    for _ in range(iterations):
-        V[move] += rate * ((Avg @ V)[move] - V[move])
-    return V
-
-
-def _ring(F, mask, n):
-    touch = mask[F].any(axis=1)
-    out = mask.copy()
-    out[F[touch].ravel()] = True
-    return out
-
-
-def cut_part(part, plane: Plane, params, canvas):
-    """Both pieces of ``part`` cut by ``plane`` (a tuple of two Parts), or None if the plane misses it."""
-    from rigkit.sketch.model import Part
-    from rigkit.sketch.weights import harmonic_fill
-
+    ``params.smoothing_factor`` is the number of smoothing iterations on the
+    patch and the ring around it.
+    """
     V0, F0 = part.mesh.V, part.mesh.F
     n = plane.normal
     s = (V0 - plane.origin) @ n
     if (s > 0).all() or (s < 0).all():
         return None
-    from rigkit.sketch.inflate import unique_edges
-
-    E = unique_edges(F0)
-    h = float(np.mean(np.linalg.norm(V0[E[:, 0]] - V0[E[:, 1]], axis=1)))
+    E = edges(F0)
+    h = mean_edge_length(V0, F0)
     # the crossing must lie within the stroke's extent (along its line)
     cross = E[(s[E[:, 0]] > 0) != (s[E[:, 1]] > 0)]
     mid = 0.5 * (V0[cross[:, 0]] + V0[cross[:, 1]])
@@ -216,11 +199,9 @@ def cut_part(part, plane: Plane, params, canvas):
         for old, new in moved_from.items():
             Wk[:, new] += Wq[:, old]
         Wk = harmonic_fill(Vq, Fq, Wk, patch)
-        move = _ring(Fq, patch | loopmask, len(Vq)) if params.smoothing_factor > 0 else patch
-        Vq = _smooth(Vq, Fq, move, params.smoothing_factor)
-        from rigkit.sketch.inflate import _closed_manifold
-
-        if not _closed_manifold(Fq, len(Vq)):
+        move = grow_ring(Fq, patch | loopmask) if params.smoothing_factor > 0 else patch
+        Vq = smooth_vertices(Vq, Fq, move, params.smoothing_factor)
+        if not is_closed_manifold(Fq):
             raise InputError("the cut did not give closed pieces; move the cut slightly", "cut stroke")
         mesh = Mesh(Vq, Fq, check_degenerate=False)
         skel = Skeleton(C, BE)

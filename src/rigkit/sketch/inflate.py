@@ -24,15 +24,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
-from rigkit.sketch.chordal_axis import ChordalAxis
+from rigkit.core.params import Params, check_number
+from rigkit.core.topology import is_closed_manifold
+from rigkit.sketch.chordal_axis import ChordalAxis, doubled_signed_areas, orient_ccw
+from rigkit.sketch.surface import uniform_average
 
 
 @dataclass(frozen=True)
-class InflateParams:
-    """Inflation parameters, in *reference pixels* (see :class:`rigkit.sketch.model.SketchParams`).
+class InflateParams(Params):
+    """Inflation parameters, in *reference pixels* (see :class:`rigkit.sketch.part.SketchParams`).
 
     Attributes
     ----------
@@ -57,6 +59,13 @@ class InflateParams:
     height_smoothing: int = 5
     remesh_iterations: int = 0
     remesh_length: float = 10.0
+
+    def validate(self) -> None:
+        check_number("laplacian_iterations", self.laplacian_iterations, lo=0, integer=True)
+        check_number("laplacian_rate", self.laplacian_rate, lo=0, hi=1)
+        check_number("height_smoothing", self.height_smoothing, lo=0, integer=True)
+        check_number("remesh_iterations", self.remesh_iterations, lo=0, integer=True)
+        check_number("remesh_length", self.remesh_length, lo=0, lo_open=True)
 
 
 def _split_boundary_chords(V2, F, nb):
@@ -96,15 +105,6 @@ def _split_boundary_chords(V2, F, nb):
         poly = poly[s:] + poly[:s]
         out.append(np.array([[poly[0], poly[i], poly[i + 1]] for i in range(1, len(poly) - 1)], dtype=np.int64))
     return V2, np.vstack(out)
-
-
-def _uniform_average(F, n):
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
-    A = sp.csr_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    A = ((A + A.T) > 0).astype(np.float64)
-    deg = np.asarray(A.sum(axis=1)).ravel()
-    return (sp.diags(1.0 / np.maximum(deg, 1)) @ A).tocsr()
 
 
 class HeightField:
@@ -160,11 +160,6 @@ class HeightField:
         return np.sqrt(np.maximum(d * (2.0 * R - d), 0.0))
 
 
-def _signed_areas(X, F):
-    a, b, c = X[F[:, 0]], X[F[:, 1]], X[F[:, 2]]
-    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-
-
 def warp_to_profile(X, nb, height):
     """Move interior points towards the outline so that lifted edges are even.
 
@@ -194,7 +189,7 @@ def relax_sheet(V2, F, nb, height, iterations, rate):
     Moves that would flip a triangle in the plane are undone.
     """
     n = len(V2)
-    Avg = _uniform_average(F, n)
+    Avg = uniform_average(F, n)
     X = V2.copy()
     z = np.zeros(n)
     cand = height.candidates(X[nb:])
@@ -203,7 +198,7 @@ def relax_sheet(V2, F, nb, height, iterations, rate):
         C = Avg @ np.column_stack([X, z])
         Xn = X.copy()
         Xn[nb:] += rate * (C[nb:, :2] - X[nb:])
-        flip = _signed_areas(Xn, F) <= 0
+        flip = doubled_signed_areas(Xn, F) <= 0
         if flip.any():
             bad = np.unique(F[flip])
             Xn[bad] = X[bad]
@@ -246,24 +241,22 @@ def inflate(axis: ChordalAxis, spacing: float, params: InflateParams = InflatePa
     V2 = np.asarray(V2, dtype=np.float64)
     if len(V2) < nb or not np.allclose(V2[:nb], P):
         raise RuntimeError("triangulation reordered the outline vertices")
-    a, b, c = V2[F[:, 0]], V2[F[:, 1]], V2[F[:, 2]]
-    cr = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-    F[cr < 0] = F[cr < 0][:, ::-1]
+    F = orient_ccw(V2, F)
     V2, F = _split_boundary_chords(V2, F, nb)
     n = len(V2)
     height = HeightField(axis)
     W2 = warp_to_profile(V2, nb, height)
-    flip = _signed_areas(W2, F) <= 0
+    flip = doubled_signed_areas(W2, F) <= 0
     if flip.any():  # undo the warp around the few triangles it would fold
         bad = np.unique(F[flip])
         bad = bad[bad >= nb]
         W2[bad] = V2[bad]
-        if (_signed_areas(W2, F) <= 0).any():
+        if (doubled_signed_areas(W2, F) <= 0).any():
             W2 = V2
     V2 = W2
     V2, h = relax_sheet(V2, F, nb, height, params.laplacian_iterations, params.laplacian_rate)
     if params.height_smoothing > 0:  # smooth the crease of the distance field along the medial axis
-        Avg = _uniform_average(F, n)
+        Avg = uniform_average(F, n)
         inner = np.zeros(n, bool)
         inner[nb:] = True
         inner[F[(F < nb).any(axis=1)].ravel()] = False  # the first ring keeps the round rim
@@ -286,28 +279,7 @@ def inflate(axis: ChordalAxis, spacing: float, params: InflateParams = InflatePa
         U, G = gpy.remesh_botsch(V, Fall, i=int(params.remesh_iterations), h=float(params.remesh_length * scale), project=True)
         U = np.asarray(U, dtype=np.float64)
         G = np.asarray(G, dtype=np.int64)
-        if _closed_manifold(G, len(U)):
+        if is_closed_manifold(G):
             return U, G
     return V, Fall
 
-
-def _closed_manifold(F, n) -> bool:
-    if len(F) == 0:
-        return False
-    he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    key = he[:, 0] * n + he[:, 1]
-    rev = he[:, 1] * n + he[:, 0]
-    u = np.unique(key)
-    if len(u) != len(key):
-        return False
-    return bool(np.isin(rev, u).all())
-
-
-def unique_edges(F) -> np.ndarray:
-    """Undirected edges (e, 2), each once (1-D integer keys: much faster than ``np.unique(axis=0)``)."""
-    F = np.asarray(F, dtype=np.int64)
-    n = int(F.max()) + 1
-    he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    he.sort(axis=1)
-    k = np.unique(he[:, 0] * n + he[:, 1])
-    return np.stack([k // n, k % n], axis=1)

@@ -19,8 +19,13 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import mean_edge_length, point_segment_distances
 from rigkit.core.mesh import Mesh
 from rigkit.core.skeleton import Skeleton
+from rigkit.core.topology import is_closed_manifold
+from rigkit.sketch.part import Part, SketchParams
+from rigkit.sketch.surface import grow_ring, smooth_vertices
+from rigkit.sketch.weights import local_heat
 
 
 def _manifold(V, F, props=None):
@@ -30,13 +35,22 @@ def _manifold(V, F, props=None):
     return m3d.Manifold(m3d.Mesh64(vert_properties=np.array(X, dtype=np.float64, order="C"), tri_verts=np.array(F, dtype=np.uint64, order="C")))
 
 
-def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4):
-    """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part."""
-    from rigkit.sketch.cut import _ring, _smooth
-    from rigkit.sketch.model import Part
-    from rigkit.sketch.weights import local_heat
-    from rigkit.skinning.weights import point_segment_distances
+def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParams, rings: int = 4) -> Part:
+    """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part.
 
+    Parameters
+    ----------
+    part, target : Part
+    shift : (3,) float array
+        World translation of ``part`` before snapping.
+    snap : dict
+        ``{"joint": j, "target_joint": k}``, either or both missing (the
+        closest pair is chosen).
+    params : SketchParams
+        ``smoothing_factor`` smoothing iterations on the seam.
+    rings : int
+        The weights are re-solved on the vertices within this many rings of the seam.
+    """
     A, B = target, part
     CA, CB = A.skeleton.C, B.skeleton.C + shift
     VB = B.mesh.V + shift
@@ -44,14 +58,8 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     WA = np.hstack([A.W, np.zeros((A.mesh.n_vertices, bB))])
     WB = np.hstack([np.zeros((B.mesh.n_vertices, bA)), B.W])
     # touching test at the user's placement: the surfaces come within an edge length
-    from rigkit.sketch.inflate import unique_edges
-
-    def mean_edge(V, F):
-        E = unique_edges(F)
-        return float(np.mean(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)))
-
     gap = float(cKDTree(A.mesh.V).query(VB, k=1)[0].min())
-    if gap > max(mean_edge(A.mesh.V, A.mesh.F), mean_edge(VB, B.mesh.F)):
+    if gap > max(mean_edge_length(A.mesh.V, A.mesh.F), mean_edge_length(VB, B.mesh.F)):
         raise InputError(
             f"the parts do not touch (closest gap {gap:.3g}); move one onto the other before merging", "merge"
         )
@@ -101,9 +109,9 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
     seam = d > 1e-9 * A.mesh.bbox_diagonal
     region = seam.copy()
     for _ in range(rings):
-        region = _ring(F, region, len(V))
-    smooth = _ring(F, _ring(F, seam, len(V)), len(V))
-    V = _smooth(V, F, smooth, params.smoothing_factor)
+        region = grow_ring(F, region)
+    smooth = grow_ring(F, grow_ring(F, seam))
+    V = smooth_vertices(V, F, smooth, params.smoothing_factor)
     # joined skeleton: B's joint jb becomes A's joint ka
     keepB = np.arange(len(CB)) != jb
     remapB = np.full(len(CB), -1)
@@ -119,9 +127,7 @@ def merge_parts(part, target, shift, snap: dict, params, canvas, rings: int = 4)
         reach = 2.0 * np.max(Ds.min(axis=1))
         near |= set(np.flatnonzero(Ds.min(axis=0) <= reach).tolist())
     W = local_heat(V, F, W, region, C, BE, sorted(near))
-    from rigkit.sketch.inflate import _closed_manifold
-
-    if not _closed_manifold(F, len(V)):
+    if not is_closed_manifold(F):
         raise InputError("the merge did not give a closed manifold mesh; move the part slightly", "merge")
     mesh = Mesh(V, F, check_degenerate=False)
     return Part(mesh=mesh, skeleton=skel, W=W, outline=None, view=A.view)

@@ -5,6 +5,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from rigkit.core.geometry import mean_edge_length
+from rigkit.core.topology import vertex_adjacency
+from rigkit.sketch.contour import signed_area
+
 
 def _project(X, R):
     """Camera-plane coordinates (n, 2) of world points seen in view ``R`` (world-from-camera)."""
@@ -36,8 +40,6 @@ def silhouette_iou(V, F, outline, R=None) -> float:
     man = m3d.Manifold(m3d.Mesh(vert_properties=np.array(Vc, dtype=np.float32, order="C"), tri_verts=np.array(F, dtype=np.uint32, order="C")))
     sil = man.project()
     poly = _project(outline, R)
-    from rigkit.sketch.contour import signed_area
-
     if signed_area(poly) < 0:
         poly = poly[::-1]
     cs = m3d.CrossSection([np.ascontiguousarray(poly)], m3d.FillRule.NonZero)
@@ -52,18 +54,10 @@ def mean_laplacian(V, F) -> float:
     0 for a perfectly even, flat tessellation; it grows with noise and
     irregular sampling (the smoothness measure of the RigMesh report).
     """
-    import scipy.sparse as sp
-
-    n = len(V)
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
-    A = sp.csr_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    A = ((A + A.T) > 0).astype(np.float64)
+    A = vertex_adjacency(F, len(V))
     deg = np.asarray(A.sum(axis=1)).ravel()
     Lv = (A @ V) / np.maximum(deg, 1)[:, None] - V
-    E = np.array(sp.triu(A).nonzero()).T
-    mean_edge = float(np.mean(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)))
-    return float(np.mean(np.linalg.norm(Lv, axis=1)) / mean_edge)
+    return float(np.mean(np.linalg.norm(Lv, axis=1)) / mean_edge_length(V, F))
 
 
 def self_intersections(V, F) -> np.ndarray:

@@ -1,251 +1,43 @@
-"""``RiggedModel``: an always-rigged model built from sketched strokes.
+"""``RiggedModel``: an always-rigged model built from sketched strokes, with an undoable operation log.
 
-Coordinates
------------
-Strokes are canvas pixels ``(x, y)`` with y pointing down. A view is a camera
-orientation (orthographic); the default front view looks along world ``-z``
-with canvas right = world ``+x`` and canvas up = world ``+y``. A canvas point
-maps to the camera plane through the world origin as
-
-``u = (x - width / 2) / S``, ``v = -(y - height / 2) / S``, ``S = max(width, height) / 2``,
-
-and to the world as ``R @ (u, v, 0)`` with ``R`` the view's world-from-camera
-rotation (identity for the front view). So the front view maps canvas
-``(x, y)`` to world ``((x - w/2)/S, -(y - h/2)/S, 0)``: the canvas spans
-``[-1, 1]`` along its longer side. Inflated parts are symmetric about that
-plane (depth along the view direction).
-
-Parameters in pixels (isodistance 10, remeshing length 10) are *reference
-pixels* of a 800 x 600 canvas (diagonal 1000) and scale with the canvas
-diagonal.
+The model holds a tuple of :class:`~rigkit.sketch.part.Part` objects and a
+pose. Every editing method (``add_part``, ``add_rig``, ``cut``, ``merge``,
+``collapse_bone``, ``split_bone``, ``move_joint``, ``pose``) validates its
+input, computes the new parts with the functions of the modules below it
+(:mod:`~rigkit.sketch.build`, :mod:`~rigkit.sketch.cut`,
+:mod:`~rigkit.sketch.merge`, :mod:`~rigkit.sketch.skeleton_edit`) and records
+itself as a session-file operation object; :meth:`RiggedModel.apply` applies
+such an object through the dispatch table :data:`OPERATIONS`. Reading and
+writing session files is :mod:`rigkit.sketch.session`, which sits above this
+module. Coordinates and views: :mod:`rigkit.sketch.part`.
 """
 
 from __future__ import annotations
 
+import io
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
+from rigkit.core.rig import Rig
 from rigkit.core.skeleton import Skeleton
+from rigkit.core.transforms import quat_normalize
+from rigkit.io.gltf import write_glb
+from rigkit.skinning.deform import dqs, forward_kinematics, lbs, posed_joints
+from rigkit.sketch.build import build_part, import_rig_arrays, import_rig_part
+from rigkit.sketch.cut import cut_part, cutting_plane
+from rigkit.sketch.merge import merge_parts
+from rigkit.sketch.metrics import mean_laplacian, silhouette_iou
+from rigkit.sketch.part import Canvas, SketchParams, view_rotation
+from rigkit.sketch.skeleton_edit import collapse_bone, move_joint, split_bone
 
+#: the version of the session-file format that :meth:`RiggedModel.to_session` writes
 SESSION_VERSION = 1
-REFERENCE_DIAGONAL = 1000.0
 
 
-@dataclass(frozen=True)
-class SketchParams:
-    """Parameters of part creation and editing (RigMesh's defaults, reference pixels).
-
-    Attributes
-    ----------
-    isodistance : float
-        Arc length between resampled stroke points (10 px).
-    laplacian_iterations, laplacian_rate : int, float
-        Topological Laplacian smoothing of the chordal axis and of the lifted
-        surface (10 iterations, rate 0.5).
-    smoothing_factor : int
-        Smoothing iterations of the inflated heights (away from the rim) and
-        near a cut or merge seam (5).
-    remesh_iterations : int
-        Botsch-Kobbelt isotropic remeshing iterations (3), used when
-        ``remesher == "botsch"``.
-    remesh_length : float
-        Target edge length (10 px).
-    remesher : str
-        ``"profile"`` (default): the interior samples are laid out at the
-        remeshing length on the lifted surface (profile warp plus relaxation
-        with exact re-projection), which gives near-isotropic triangles in a
-        few milliseconds; ``"botsch"``: in addition run ``remesh_botsch``
-        (slower: about 0.2 s for 5k faces).
-    prune, spur, dp, contract : float
-        Skeleton simplification thresholds (multiples of the local radius,
-        see :mod:`rigkit.sketch.skeletonize`).
-    """
-
-    isodistance: float = 10.0
-    laplacian_iterations: int = 10
-    laplacian_rate: float = 0.5
-    smoothing_factor: int = 5
-    remesh_iterations: int = 3
-    remesh_length: float = 10.0
-    remesher: str = "profile"
-    prune: float = 1.1
-    spur: float = 2.0
-    dp: float = 0.5
-    contract: float = 1.0
-
-
-# ----------------------------------------------------------------------- views
-def view_rotation(view, source="view") -> np.ndarray:
-    """World-from-camera rotation (3, 3) of a view.
-
-    ``view`` is ``None`` (front), ``{"quat": [x, y, z, w]}`` (camera
-    orientation, as three.js' ``camera.quaternion``) or ``{"yaw": deg,
-    "pitch": deg}`` (orbit about world ``y``, then about the camera's ``x``).
-    """
-    if view is None:
-        return np.eye(3)
-    if not isinstance(view, dict):
-        raise InputError("view must be an object with 'quat' or 'yaw'/'pitch'", source)
-    if "quat" in view:
-        from rigkit.skinning.deform import quat_normalize, quat_to_matrix
-
-        q = quat_normalize(np.asarray([view["quat"]], dtype=np.float64).reshape(1, 4), source)
-        return quat_to_matrix(q)[0]
-    try:
-        yaw = np.deg2rad(float(view.get("yaw", 0.0)))
-        pitch = np.deg2rad(float(view.get("pitch", 0.0)))
-    except (TypeError, ValueError):
-        raise InputError("view yaw/pitch must be numbers (degrees)", source) from None
-    if not (np.isfinite(yaw) and np.isfinite(pitch)):
-        raise InputError("view yaw/pitch must be finite", source)
-    cy, sy, cp, sp_ = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch)
-    Ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    Rx = np.array([[1, 0, 0], [0, cp, -sp_], [0, sp_, cp]])
-    return Ry @ Rx
-
-
-@dataclass(frozen=True)
-class Canvas:
-    """Canvas size and the pixel <-> world mapping."""
-
-    width: float = 800.0
-    height: float = 600.0
-
-    @property
-    def S(self) -> float:
-        return max(self.width, self.height) / 2.0
-
-    @property
-    def px_scale(self) -> float:
-        """Canvas pixels per reference pixel."""
-        return float(np.hypot(self.width, self.height)) / REFERENCE_DIAGONAL
-
-    def to_camera(self, P) -> np.ndarray:
-        """Canvas points (n, 2) -> camera-plane points (n, 2) in canvas pixels, y up, centred."""
-        P = np.asarray(P, dtype=np.float64)
-        return np.stack([P[:, 0] - self.width / 2.0, -(P[:, 1] - self.height / 2.0)], axis=1)
-
-    def to_world(self, P, R=None) -> np.ndarray:
-        Q = self.to_camera(P) / self.S
-        X = np.column_stack([Q, np.zeros(len(Q))])
-        return X if R is None else X @ R.T
-
-
-# ----------------------------------------------------------------------- parts
-@dataclass(frozen=True, eq=False)
-class Part:
-    """One rigged piece of the model.
-
-    Attributes
-    ----------
-    mesh : Mesh
-        Closed manifold genus-0 surface (world coordinates).
-    skeleton : Skeleton
-        A tree of bones inside the mesh.
-    W : (n, b) float array
-        Weights, rows summing to one.
-    outline : (k, 3) float array or None
-        The stroke polygon in world coordinates (for the IoU), while the part
-        is as it was drawn (dropped by cut and merge).
-    view : (3, 3) float array
-        The view it was drawn in.
-    """
-
-    mesh: Mesh
-    skeleton: Skeleton
-    W: np.ndarray
-    outline: np.ndarray | None = None
-    view: np.ndarray = field(default_factory=lambda: np.eye(3))
-
-    def __post_init__(self):
-        from rigkit.core.rig import check_weights
-
-        W = check_weights(self.W, self.mesh.n_vertices, self.skeleton.n_bones)
-        W.setflags(write=False)
-        object.__setattr__(self, "W", W)
-
-
-def _weights(V, F, C, BE):
-    """Bone heat (the core's :func:`rigkit.skinning.heat.heat_weights`), tiny weights pruned."""
-    from rigkit.skinning.heat import heat_weights
-    from rigkit.sketch.weights import prune
-
-    res = heat_weights(Mesh(V, F, check_degenerate=False), Skeleton(C, BE))
-    return prune(np.asarray(res.W))
-
-
-def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchParams(), source="stroke", timings=None):
-    """A rigged part from a closed stroke (canvas pixels).
-
-    Parameters
-    ----------
-    stroke : (n, 2) array-like
-        Closed stroke in canvas pixels, y down.
-    canvas : Canvas
-    view : dict or None
-        View the stroke was drawn in (see :func:`view_rotation`).
-    params : SketchParams
-    source : str
-        Name used in error messages.
-    timings : dict, optional
-        Filled with per-stage seconds.
-
-    Returns
-    -------
-    Part
-    """
-    from rigkit.sketch.chordal_axis import chordal_axis
-    from rigkit.sketch.contour import parse_stroke, prepare_outline
-    from rigkit.sketch.inflate import InflateParams, inflate
-    from rigkit.sketch.skeletonize import SkeletonParams, skeleton_from_axis
-
-    t = {} if timings is None else timings
-    t0 = time.perf_counter()
-    R = view_rotation(view, f"{source} view")
-    P = parse_stroke(stroke, source)
-    k = canvas.px_scale
-    spacing = params.isodistance * k
-    outline = prepare_outline(canvas.to_camera(P), spacing, source)
-    t1 = time.perf_counter()
-    axis = chordal_axis(outline.P, params.laplacian_iterations, params.laplacian_rate)
-    t2 = time.perf_counter()
-    ip = InflateParams(
-        laplacian_iterations=params.laplacian_iterations,
-        laplacian_rate=params.laplacian_rate,
-        height_smoothing=params.smoothing_factor,
-        remesh_iterations=params.remesh_iterations if params.remesher == "botsch" else 0,
-        remesh_length=params.remesh_length,
-    )
-    V, F = inflate(axis, spacing * params.remesh_length / params.isodistance, ip, scale=k)
-    t3 = time.perf_counter()
-    C2, BE = skeleton_from_axis(axis, SkeletonParams(params.prune, params.spur, params.dp, params.contract))
-    S = canvas.S
-    V = (V / S) @ R.T
-    C = np.column_stack([C2 / S, np.zeros(len(C2))]) @ R.T
-    from rigkit.sketch.inflate import _closed_manifold
-
-    if not _closed_manifold(F, len(V)):  # cannot happen by construction; never hand out a broken part
-        raise RuntimeError("inflation produced a surface that is not closed and manifold")
-    mesh = Mesh(V, F, source=source)
-    skel = Skeleton(C, BE)
-    t4 = time.perf_counter()
-    W = _weights(mesh.V, mesh.F, skel.C, skel.BE)
-    if (np.bincount(np.argmax(W, axis=1), minlength=skel.n_bones) < 3).any():
-        from rigkit.sketch.skeleton_edit import drop_idle_bones
-
-        C2, BE2, W = drop_idle_bones(mesh.V, mesh.F, skel.C, skel.BE, W, weights=_weights)
-        skel = Skeleton(C2, BE2)
-    t5 = time.perf_counter()
-    t.update(outline=t1 - t0, chordal_axis=t2 - t1, inflate=t3 - t2, skeleton=t4 - t3, weights=t5 - t4)
-    raw = np.column_stack([outline.raw / S, np.zeros(len(outline.raw))]) @ R.T
-    return Part(mesh=mesh, skeleton=skel, W=W, outline=raw, view=R)
-
-
-# ----------------------------------------------------------------------- model
 @dataclass(frozen=True, eq=False)
 class _State:
     parts: tuple
@@ -258,8 +50,9 @@ class RiggedModel:
     Every editing method validates its input and either applies the
     operation completely or raises :class:`InputError` leaving the model
     unchanged. Each applied operation is recorded (as its session-file JSON
-    object) so that :meth:`undo`, :meth:`redo`, :meth:`save` and
-    :meth:`load` work on the operation log.
+    object, :attr:`operations`) so that :meth:`undo` and :meth:`redo` work on
+    the operation log and :func:`rigkit.sketch.session.save_session` /
+    :func:`~rigkit.sketch.session.load_session` can write and replay it.
 
     Parameters
     ----------
@@ -293,6 +86,16 @@ class RiggedModel:
         """The applied operations (session-file objects), oldest first."""
         return [dict(op) for op in self._ops]
 
+    @property
+    def can_undo(self) -> bool:
+        """Whether :meth:`undo` has an operation to undo."""
+        return bool(self._undo)
+
+    @property
+    def can_redo(self) -> bool:
+        """Whether :meth:`redo` has an undone operation to redo."""
+        return bool(self._redo)
+
     def _combined(self):
         parts = self.parts
         if not parts:
@@ -315,17 +118,26 @@ class RiggedModel:
         return np.vstack(Vs), np.vstack(Fs), np.vstack(Cs), np.vstack(BEs), np.vstack(Ws)
 
     @property
+    def rig(self) -> Rig:
+        """All parts as one rig: meshes, skeletons (one tree per part) and weights side by side, in part order."""
+        V, F, C, BE, W = self._combined()
+        return Rig(Mesh(V, F, check_degenerate=False), Skeleton(C, BE), W)
+
+    @property
     def mesh(self) -> Mesh:
+        """The parts' meshes as one mesh (vertices of part 0 first)."""
         V, F, *_ = self._combined()
         return Mesh(V, F, check_degenerate=False)
 
     @property
     def skeleton(self) -> Skeleton:
+        """The parts' skeletons as one skeleton (global joint and bone indices)."""
         _, _, C, BE, _ = self._combined()
         return Skeleton(C, BE)
 
     @property
     def W(self) -> np.ndarray:
+        """The combined weights (vertices, bones); zero between different parts."""
         return self._combined()[4]
 
     def locate_bone(self, bone: int, source="bone"):
@@ -454,8 +266,6 @@ class RiggedModel:
         -------
         The indices of the parts that were cut (before the cut).
         """
-        from rigkit.sketch.cut import cut_part, cutting_plane
-
         t = time.perf_counter()
         if keep not in ("both", "larger", "smaller"):
             raise InputError(f"keep must be 'both', 'larger' or 'smaller', got {keep!r}", "cut")
@@ -465,7 +275,7 @@ class RiggedModel:
         new_parts = []
         hit = []
         for i, p in enumerate(self.parts):
-            pieces = cut_part(p, plane, self.params, self.canvas)
+            pieces = cut_part(p, plane, self.params)
             if pieces is None:
                 new_parts.append(p)
                 continue
@@ -497,7 +307,7 @@ class RiggedModel:
             ``{"joint": j}`` and/or ``{"target_joint": k}`` (joint indices local
             to each part): which joint of ``part`` snaps onto which joint of
             ``target``. Missing entries are chosen automatically (the closest
-            pair; a point inside a target bone splits that bone).
+            pair).
         offset : [dx, dy], optional
             Move ``part`` by this many canvas pixels (in ``view``) before merging.
         view : dict, optional
@@ -506,8 +316,6 @@ class RiggedModel:
         -------
         The index of the merged part (it replaces ``target``; ``part`` is removed).
         """
-        from rigkit.sketch.merge import merge_parts
-
         t = time.perf_counter()
         i = self._part_index(part, "merge part")
         j = self._part_index(target, "merge target")
@@ -525,7 +333,7 @@ class RiggedModel:
             shift = R @ np.array([off[0], -off[1], 0.0]) / self.canvas.S
         if snap is not None and not isinstance(snap, dict):
             raise InputError("snap must be an object like {\"joint\": 0, \"target_joint\": 3}", "merge snap")
-        merged = merge_parts(self.parts[i], self.parts[j], shift, snap or {}, self.params, self.canvas)
+        merged = merge_parts(self.parts[i], self.parts[j], shift, snap or {}, self.params)
         parts = [p for k, p in enumerate(self.parts) if k not in (i, j)]
         idx = j if j < i else j - 1
         parts.insert(idx, merged)
@@ -546,8 +354,6 @@ class RiggedModel:
 
     def collapse_bone(self, bone: int) -> None:
         """Collapse a bone into its midpoint (its two joints become one); global weights."""
-        from rigkit.sketch.skeleton_edit import collapse_bone
-
         t = time.perf_counter()
         i, b = self.locate_bone(bone, "collapse_bone")
         p = self.parts[i]
@@ -555,8 +361,6 @@ class RiggedModel:
 
     def split_bone(self, bone: int, t: float = 0.5) -> None:
         """Split a bone at fraction ``t`` of its length (a new joint); global weights."""
-        from rigkit.sketch.skeleton_edit import split_bone
-
         t0 = time.perf_counter()
         i, b = self.locate_bone(bone, "split_bone")
         try:
@@ -572,8 +376,6 @@ class RiggedModel:
 
     def move_joint(self, joint: int, position, view=None) -> None:
         """Move a joint to a canvas position ``[x, y]`` (in ``view``, keeping its depth) or a world ``[x, y, z]``."""
-        from rigkit.sketch.skeleton_edit import move_joint
-
         t0 = time.perf_counter()
         i, j = self.locate_joint(joint, "move_joint")
         try:
@@ -620,8 +422,6 @@ class RiggedModel:
         return V
 
     def _pose_array(self, rotations) -> np.ndarray:
-        from rigkit.skinning.deform import quat_normalize
-
         b = sum(p.skeleton.n_bones for p in self.parts)
         if b == 0:
             raise InputError("the model is empty: add a part first", "pose")
@@ -649,6 +449,7 @@ class RiggedModel:
         return Q
 
     def current_pose(self) -> np.ndarray:
+        """The pose (b, 4): one relative rotation ``(x, y, z, w)`` per global bone (identity when unposed)."""
         b = sum(p.skeleton.n_bones for p in self.parts)
         Q = self._state.pose
         if Q is None or len(Q) != b:
@@ -656,8 +457,6 @@ class RiggedModel:
         return np.array(Q)
 
     def _posed(self, Q, method="lbs"):
-        from rigkit.skinning.deform import dqs, forward_kinematics, lbs
-
         if method not in ("lbs", "dqs"):
             raise InputError(f"unknown skinning method {method!r}; use 'lbs' or 'dqs'", "pose")
         out = []
@@ -670,49 +469,75 @@ class RiggedModel:
         return np.vstack(out)
 
     def posed_vertices(self, method: str = "lbs") -> np.ndarray:
+        """Vertices (n, 3) of the combined mesh in the current pose (``"lbs"`` or ``"dqs"``)."""
         return self._posed(self.current_pose(), method)
+
+    def posed_joints(self) -> np.ndarray:
+        """Joints (k, 3) of the combined skeleton in the current pose (each moves with the bone reaching it)."""
+        Q = self.current_pose()
+        out = []
+        off = 0
+        for p in self.parts:
+            b = p.skeleton.n_bones
+            R, T = forward_kinematics(p.skeleton, Q[off : off + b])
+            out.append(posed_joints(p.skeleton, R, T))
+            off += b
+        return np.vstack(out) if out else np.zeros((0, 3))
 
     # ------------------------------------------------------------- replay
     def apply(self, op: dict, source="operation"):
-        """Apply one session-file operation object (see docs/sketch.md)."""
-        from rigkit.sketch.session import apply_operation
+        """Apply one session-file operation object (see docs/sketch.md and :data:`OPERATIONS`).
 
-        return apply_operation(self, op, source)
+        The object is checked first (a known ``"op"``, its required fields,
+        no unknown field); errors name ``source``. Returns what the editing
+        method returns.
+        """
+        if not isinstance(op, dict) or "op" not in op:
+            raise InputError('an operation must be an object with an "op" field', source)
+        name = op["op"]
+        if name not in OPERATIONS:
+            raise InputError(f"unknown operation {name!r}; expected one of {', '.join(OPERATIONS)}", source)
+        required, optional, run = OPERATIONS[name]
+        missing = required - op.keys()
+        if missing:
+            raise InputError(f"{name} needs field(s) {', '.join(sorted(missing))}", source)
+        extra = op.keys() - required - optional - {"op"}
+        if extra:
+            raise InputError(f"{name} has unknown field(s) {', '.join(sorted(extra))}", source)
+        try:
+            return run(self, op)
+        except InputError as err:
+            raise InputError(err.reason if err.source is None else str(err), source) from None
 
     # --------------------------------------------------------------- I/O
     def to_session(self) -> dict:
+        """The session object (version, canvas, operation log) that replays into this model."""
         return {"version": SESSION_VERSION, "canvas": [self.canvas.width, self.canvas.height], "operations": self.operations}
 
-    def save(self, path) -> None:
-        """Write the session (canvas and operation log) as JSON, atomically."""
-        from rigkit.io.atomic import write_text_atomic
-        from rigkit.sketch.session import dumps_session
-
-        write_text_atomic(path, dumps_session(self.to_session()))
-
-    @classmethod
-    def load(cls, path, params: SketchParams = SketchParams()) -> "RiggedModel":
-        """Replay a session file (see :func:`rigkit.sketch.session.load_session`)."""
-        from rigkit.sketch.session import load_session
-
-        return load_session(path, params)
-
     def to_glb(self, path=None, posed: bool = False):
-        """Write the rigged model as a binary glTF (mesh, skin, weights); returns the bytes if ``path`` is None."""
-        from rigkit.io.gltf import write_glb
+        """Write the rigged model as a binary glTF (mesh, skin, weights); returns the bytes if ``path`` is None.
 
-        V, F, C, BE, W = self._combined()
-        mesh = Mesh(V, F, check_degenerate=False)
-        skel = Skeleton(C, BE)
+        Parameters
+        ----------
+        path : str, Path or binary file object, optional
+            Output file (written atomically) or open file
+            (:func:`rigkit.io.gltf.write_glb`); ``None`` returns the GLB bytes.
+        posed : bool
+            ``False``: the rest pose. ``True``: the current pose baked in: the
+            mesh is :meth:`posed_vertices` (LBS) and the joints are
+            :meth:`posed_joints`, so the file's rest pose is the posed model
+            (same weights).
+        """
+        rig = self.rig
+        mesh, skel = rig.mesh, rig.skeleton
+        if posed:
+            mesh = Mesh(self.posed_vertices(), mesh.F, check_degenerate=False)
+            skel = Skeleton(self.posed_joints(), skel.BE)
         if path is None:
-            import tempfile
-            from pathlib import Path
-
-            with tempfile.TemporaryDirectory() as d:
-                p = Path(d) / "model.glb"
-                write_glb(p, mesh, skeleton=skel, W=W)
-                return p.read_bytes()
-        write_glb(path, mesh, skeleton=skel, W=W)
+            buf = io.BytesIO()
+            write_glb(buf, mesh, skeleton=skel, W=rig.W)
+            return buf.getvalue()
+        write_glb(path, mesh, skeleton=skel, W=rig.W)
         return None
 
     def to_dict(self, weights: bool = True) -> dict:
@@ -733,8 +558,6 @@ class RiggedModel:
 
     def stats(self) -> dict:
         """Final-model numbers: vertices, faces, bones, closed, manifold, iou, laplacian, per-op times."""
-        from rigkit.sketch.metrics import mean_laplacian, silhouette_iou
-
         parts = self.parts
         if not parts:
             return {"vertices": 0, "faces": 0, "bones": 0, "parts": 0, "operations": self.timings}
@@ -752,45 +575,6 @@ class RiggedModel:
         }
 
 
-def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
-    """Validate an imported rig; returns ``(Part, operation)`` (see :meth:`RiggedModel.add_rig`)."""
-    from rigkit.core.rig import check_weights
-
-    if not isinstance(mesh, Mesh):
-        raise InputError(f"add_rig needs a rigkit Mesh, got {type(mesh).__name__}", source)
-    if not isinstance(skeleton, Skeleton):
-        raise InputError(f"add_rig needs a rigkit Skeleton, got {type(skeleton).__name__}", source)
-    mesh.require_closed_manifold(f"{source} mesh")
-    mesh = Mesh(mesh.V, mesh.F, source=mesh.source or source)  # triangles only, as replay rebuilds it
-    if skeleton.n_bones == 0:
-        raise InputError("the imported skeleton has no bones", source)
-    tree = skeleton.tree
-    if len(tree.cycle_bones):
-        raise InputError(f"the imported skeleton has a cycle (bone {int(tree.cycle_bones[0])}); a part's skeleton must be a tree",
-                         source)
-    if len(tree.root_joints) != 1:
-        raise InputError(f"the imported skeleton has {len(tree.root_joints)} separate pieces; a part's skeleton must be one tree",
-                         source)
-    if len(skeleton.point_handles):
-        raise InputError(f"the imported skeleton has point handles (joints {skeleton.point_handles.tolist()[:5]} are on no bone)",
-                         source)
-    skeleton = Skeleton(skeleton.C, skeleton.BE, skeleton.names, source=skeleton.source)
-    if W is None:
-        from rigkit.skinning.heat import heat_weights
-
-        W = heat_weights(mesh, skeleton).W
-    Wraw = check_weights(W, mesh.n_vertices, skeleton.n_bones, f"{source} weights").copy()
-    Wn = np.clip(Wraw, 0.0, None)
-    s = Wn.sum(axis=1, keepdims=True)
-    if (s <= 0).any():
-        k = int(np.argmax(s[:, 0] <= 0))
-        raise InputError(f"vertex {k} has no positive weight (rows must have a positive sum)", f"{source} weights")
-    part = Part(mesh=mesh, skeleton=skeleton, W=Wn / s)
-    op = {"op": "import_rig", "V": mesh.V.tolist(), "F": mesh.F.tolist(), "C": skeleton.C.tolist(),
-          "BE": skeleton.BE.tolist(), "W": Wraw.tolist()}
-    return part, op
-
-
 def _stroke_list(stroke, source):
     try:
         arr = np.asarray(stroke, dtype=np.float64)
@@ -806,5 +590,16 @@ def _volume(mesh: Mesh) -> float:
     return float(np.einsum("ij,ij->i", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])).sum() / 6.0)
 
 
-def part_with(part: Part, **kw) -> Part:
-    return replace(part, **kw)
+#: The session-file operations: name -> (required fields, optional fields, how to apply one to a model).
+#: The table of docs/sketch.md; :meth:`RiggedModel.apply` validates and dispatches through it.
+OPERATIONS = {
+    "add_part": ({"stroke"}, {"view"}, lambda m, op: m.add_part(op["stroke"], view=op.get("view"))),
+    "cut": ({"stroke"}, {"view", "keep"}, lambda m, op: m.cut(op["stroke"], view=op.get("view"), keep=op.get("keep", "both"))),
+    "merge": ({"part", "target"}, {"offset", "snap", "view"},
+              lambda m, op: m.merge(op["part"], op["target"], snap=op.get("snap"), offset=op.get("offset"), view=op.get("view"))),
+    "collapse_bone": ({"bone"}, set(), lambda m, op: m.collapse_bone(op["bone"])),
+    "split_bone": ({"bone"}, {"t"}, lambda m, op: m.split_bone(op["bone"], op.get("t", 0.5))),
+    "move_joint": ({"joint", "position"}, {"view"}, lambda m, op: m.move_joint(op["joint"], op["position"], view=op.get("view"))),
+    "pose": ({"rotations"}, {"method"}, lambda m, op: m.pose(op["rotations"], method=op.get("method", "lbs"))),
+    "import_rig": ({"V", "F", "C", "BE"}, {"W"}, lambda m, op: m.add_rig(*import_rig_arrays(op))),
+}

@@ -2,20 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from rigkit.core.errors import InputError
-from rigkit.core.operators import winding_number
+from rigkit.core.geometry import winding_number
 from rigkit.core.skeleton import Skeleton
+from rigkit.sketch.part import Part, part_weights
 
 
-def _reweighted(part, C, BE):
-    from dataclasses import replace
-
-    from rigkit.sketch.model import _weights
-
+def _reweighted(part: Part, C, BE) -> Part:
     skel = Skeleton(C, BE)
-    W = _weights(part.mesh.V, part.mesh.F, skel.C, skel.BE)
+    W = part_weights(part.mesh.V, part.mesh.F, skel.C, skel.BE)
     return replace(part, skeleton=skel, W=W)
 
 
@@ -34,7 +33,7 @@ def collapse_edges(C, BE, b):
     return C, remap[BE]
 
 
-def collapse_bone(part, b: int):
+def collapse_bone(part: Part, b: int) -> Part:
     """The part with bone ``b`` collapsed (its joints merged at the midpoint), weights recomputed."""
     sk = part.skeleton
     if sk.n_bones < 2:
@@ -43,7 +42,7 @@ def collapse_bone(part, b: int):
     return _reweighted(part, C, BE)
 
 
-def split_bone(part, b: int, t: float = 0.5):
+def split_bone(part: Part, b: int, t: float = 0.5) -> Part:
     """The part with bone ``b`` split at fraction ``t`` by a new joint, weights recomputed."""
     sk = part.skeleton
     a, c = sk.BE[b]
@@ -56,7 +55,7 @@ def split_bone(part, b: int, t: float = 0.5):
     return _reweighted(part, C, BE)
 
 
-def move_joint(part, j: int, position):
+def move_joint(part: Part, j: int, position) -> Part:
     """The part with joint ``j`` moved to ``position`` (world), which must stay inside the mesh."""
     sk = part.skeleton
     pos = np.asarray(position, dtype=np.float64).reshape(3)
@@ -70,11 +69,11 @@ def move_joint(part, j: int, position):
     return _reweighted(part, C, sk.BE)
 
 
-def drop_idle_bones(V, F, C, BE, W, min_vertices: int = 3, weights=None):
+def drop_idle_bones(V, F, C, BE, W, min_vertices: int = 3):
     """Collapse bones that dominate fewer than ``min_vertices`` vertices, then recompute ``W``.
 
-    Returns ``(C, BE, W)``. Stops when every bone dominates enough vertices
-    or one bone is left.
+    Returns ``(C, BE, W)``, ``W`` from :func:`rigkit.sketch.part.part_weights`.
+    Stops when every bone dominates enough vertices or one bone is left.
     """
     for _ in range(8):
         dom = np.bincount(np.argmax(W, axis=1), minlength=len(BE))
@@ -96,5 +95,5 @@ def drop_idle_bones(V, F, C, BE, W, min_vertices: int = 3, weights=None):
             BE = remap[BE]
         else:
             C, BE = collapse_edges(C, BE, b)
-        W = weights(V, F, C, BE)
+        W = part_weights(V, F, C, BE)
     return C, BE, W

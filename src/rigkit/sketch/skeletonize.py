@@ -25,17 +25,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rigkit.core.params import Params
 from rigkit.sketch.chordal_axis import ChordalAxis, distance_to_polygon, points_in_polygon
+from rigkit.sketch.part import check_skeleton_thresholds
 
 
 @dataclass(frozen=True)
-class SkeletonParams:
-    """Simplification thresholds, as multiples of the local radius."""
+class SkeletonParams(Params):
+    """Simplification thresholds, as multiples of the local radius (``prune``, ``dp`` > 0; ``spur``, ``contract`` >= 0)."""
 
     prune: float = 1.1
     spur: float = 2.0
     dp: float = 0.5
     contract: float = 1.0
+
+    def validate(self) -> None:
+        check_skeleton_thresholds(self.prune, self.spur, self.dp, self.contract)
 
 
 def _adjacency(n, E):

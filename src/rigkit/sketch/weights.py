@@ -1,4 +1,4 @@
-"""Skinning weights for sketched parts: bone heat, and the local updates of cut and merge.
+"""The local weight updates of cut and merge (a part's global weights are :func:`rigkit.sketch.part.part_weights`).
 
 Global weights are the core's bone heat (:func:`rigkit.skinning.heat.heat_weights`,
 Baran and Popovic 2007): for every bone ``i`` solve ``(-L + H M) w_i = H M p_i``
@@ -21,12 +21,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
+from rigkit.core.geometry import point_segment_distances
 from rigkit.core.operators import cotmatrix, massmatrix
 from rigkit.core.solvers import factorize
-from rigkit.skinning.weights import point_segment_distances
-
-#: weights below this are set to zero (and rows renormalised) after a solve
-PRUNE = 1e-4
+from rigkit.sketch.part import prune
 
 
 def _indicator(D, bones=None):
@@ -40,14 +38,6 @@ def _indicator(D, bones=None):
     P = (Dm <= dmin[:, None] * (1 + 1e-9) + 1e-15).astype(np.float64)
     P /= P.sum(axis=1, keepdims=True)
     return P, dmin
-
-
-def prune(W, threshold=PRUNE):
-    """Zero tiny weights and renormalise rows (rows that would vanish are kept)."""
-    W = np.where(W < threshold, 0.0, W)
-    W = np.clip(W, 0.0, None)
-    s = W.sum(axis=1, keepdims=True)
-    return W / np.where(s > 0, s, 1.0)
 
 
 def _region_system(V, F, free):

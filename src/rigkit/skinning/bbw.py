@@ -29,17 +29,14 @@ import numpy as np
 import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import mean_edge_length, point_segment_distances, winding_number
 from rigkit.core.mesh import Mesh
+from rigkit.core.parallel import available_cpus, process_map
+from rigkit.core.params import ParamError
+from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import HAVE_CHOLMOD, factorize
-from rigkit.skinning.weights import (
-    SkinningResult,
-    Stages,
-    check_inputs,
-    mean_edge_length,
-    normalize_rows,
-    point_segment_distances,
-)
+from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows
 
 #: Default TetGen radius-edge quality bound (TetGen's own default).
 TET_QUALITY = 2.0
@@ -93,12 +90,13 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
 
     Notes
     -----
-    Points outside the surface (winding number below 1/2) are dropped, and so
-    are points closer than a quarter of the mean edge length to the surface,
-    which would only make slivers; a bone whose points are all that close
-    keeps its deepest inside point.
+    Points outside the surface (winding number below 1/2,
+    :func:`rigkit.core.geometry.winding_number`) are dropped, and so are
+    points closer than a quarter of the mean edge length to the surface, which
+    would only make slivers; a bone whose points are all that close keeps its
+    deepest inside point.
     """
-    import igl
+    import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
 
     V, F = mesh.V, mesh.F
     C, BE = skeleton.C, skeleton.BE
@@ -108,12 +106,10 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
         nseg = np.clip(np.ceil(2.0 * lengths / h).astype(int), 4, 400)
     else:
         if int(samples_per_bone) < 1:
-            raise InputError(f"samples_per_bone must be at least 1, got {samples_per_bone}", "samples_per_bone")
+            raise ParamError("samples_per_bone", f"samples_per_bone must be at least 1, got {samples_per_bone}")
         nseg = np.full(len(BE), int(samples_per_bone))
     # Interior samples of each bone.
-    t = np.concatenate([np.arange(1, k) / k for k in nseg])
-    bone = np.repeat(np.arange(len(BE)), nseg - 1)
-    P = C[BE[bone, 0]] + t[:, None] * (C[BE[bone, 1]] - C[BE[bone, 0]])
+    P, bone = skeleton.sample_bones(nseg)
     # Joints on bones: constrained to their bone if they end only one bone.
     used, count = np.unique(BE, return_counts=True)
     jb = np.full(len(C), -1)
@@ -139,8 +135,7 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
     # For the "keep one point per bone" rescue: points lying on each bone.
     on_bone = [np.concatenate([np.flatnonzero(np.isin(used, BE[j])), len(used) + np.flatnonzero(bone[len(used):] == j)]) for j in range(len(BE))]
 
-    wn = np.asarray(igl.fast_winding_number(V, F, P)).ravel()
-    inside = wn > 0.5
+    inside = winding_number(V, F, P) > 0.5
     tree = igl.AABB()
     tree.init(V, F)
     d2 = np.asarray(tree.squared_distance(V, F, P)[0]).ravel()
@@ -196,7 +191,7 @@ def tetrahedralize_with_bones(mesh: Mesh, skeleton: Skeleton, *, samples_per_bon
         Their weights (one-hot rows).
     warnings : list of str
     """
-    import tetgen
+    import tetgen  # deferred: an optional extra (rigkit[bbw], AGPL), needed only here
 
     mesh.require_closed_manifold("BBW")
     P, bone, warnings = bone_control_points(mesh, skeleton, samples_per_bone)
@@ -243,7 +238,7 @@ def tetrahedralize_with_bones(mesh: Mesh, skeleton: Skeleton, *, samples_per_bon
 # --------------------------------------------------------------------------- solver
 def biharmonic_operator(TV: np.ndarray, TT: np.ndarray) -> sp.csc_matrix:
     """``Q = L M^{-1} L`` with libigl's cotangent and (barycentric) mass matrices."""
-    import igl
+    import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
 
     L = igl.cotmatrix(TV, TT)
     m = np.asarray(igl.massmatrix(TV, TT).diagonal()).ravel()
@@ -405,8 +400,6 @@ def _solve_bounds(red, Fr, X0, todo, opts, workers, progress=None):
     problem has :data:`PARALLEL_MIN_FREE` free variables. ``progress(str)``
     hears "bounds k/n bones" as bones finish.
     """
-    from rigkit.core.parallel import available_cpus, process_map
-
     if workers is None:
         workers = available_cpus() if Fr.shape[0] >= PARALLEL_MIN_FREE else 1
     on_done = None if progress is None else (lambda k, n: progress(f"bounds {k}/{n} bones"))
@@ -479,7 +472,7 @@ def bbw_solve(
     # (correlation 0.89 on the hand).
     todo = sorted(np.flatnonzero(~inside).tolist(), key=lambda j: -int((X0[:, j] > 1e-3).sum()))
     out = {j: (X0[:, j], 0, True) for j in np.flatnonzero(inside).tolist()}
-    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers, progress))
+    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers, st.report))
     for j, (x, _, _) in out.items():
         W[free, j] = x
     iters = [int(out[j][1]) for j in range(m)]
@@ -531,13 +524,12 @@ def bbw_weights(
         Open or non-manifold mesh (naming the boundary), a bone entirely
         outside the mesh, or a surface TetGen cannot tetrahedralise.
     """
-    check_inputs(mesh, skeleton, "BBW")
+    check_skeleton(skeleton, "BBW")
     st = Stages(progress)
-    st.start("tetrahedralize")
-    TV, TT, b, bc, warnings = tetrahedralize_with_bones(
-        mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
-    )
-    st.stop()
+    with st.stage("tetrahedralize"):
+        TV, TT, b, bc, warnings = tetrahedralize_with_bones(
+            mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
+        )
     W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, workers=workers, progress=progress)
     n = mesh.n_vertices
     D, _ = point_segment_distances(mesh.V, skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]])

@@ -14,23 +14,19 @@ is factorised once.
 
 from __future__ import annotations
 
-
 import numpy as np
 import scipy.sparse as sp
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import mean_edge_length, point_segment_distances
 from rigkit.core.mesh import Mesh
 from rigkit.core.operators import cotmatrix, massmatrix, vertex_normals
+from rigkit.core.params import ParamError
+from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
-from rigkit.skinning.weights import (
-    SkinningResult,
-    Stages,
-    check_inputs,
-    mean_edge_length,
-    normalize_rows,
-    point_segment_distances,
-)
+from rigkit.core.topology import connected_components, is_closed_manifold
+from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows
 
 #: Pinocchio counts every visible bone within this factor of the nearest one.
 TIE_RATIO = 1.0001
@@ -56,16 +52,6 @@ def inside_by_parity(tree, V: np.ndarray, F: np.ndarray, P: np.ndarray) -> np.nd
         hits = tree.intersect_ray(V, F, P, np.ascontiguousarray(np.repeat(d[None], len(P), 0)))
         votes += np.array([len(h) % 2 for h in hits], int)
     return votes >= 2
-
-
-def _closed_oriented(F: np.ndarray, n: int) -> bool:
-    """Every directed edge has its reverse (closed, consistently oriented); 1-D integer keys, fast."""
-    a = F.ravel()
-    b = F[:, [1, 2, 0]].ravel()
-    keys = np.sort(a * n + b)
-    rev = b * n + a
-    pos = np.minimum(np.searchsorted(keys, rev), len(keys) - 1)
-    return bool((keys[pos] == rev).all())
 
 
 def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, ends: np.ndarray, skip: np.ndarray | float = 0.0) -> np.ndarray:
@@ -147,7 +133,7 @@ def visible_nearest_bones(
     are thereby never seen from outside. Candidates are tested nearest first, one batched ray cast per
     rank, only for vertices that have not yet found a visible bone.
     """
-    import igl
+    import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
 
     V, F = mesh.V, mesh.F
     n, b = V.shape[0], A.shape[0]
@@ -205,9 +191,12 @@ def heat_weights(
     Parameters
     ----------
     mesh : Mesh
-        Triangle surface; need not be closed (then there is no inside test:
-        visibility only counts the faces that exist, and the side a segment
-        arrives from is judged by the vertex normal).
+        Triangle surface; need not be closed. Unless it is closed,
+        edge-manifold and consistently oriented
+        (:func:`rigkit.core.topology.is_closed_manifold`) there is no inside
+        test: every bone may be seen, visibility only counts the faces that
+        exist, and the side a segment arrives from is judged by the vertex
+        normal.
     skeleton : Skeleton
         Bones ``skeleton.BE``; point handles (joints on no bone) are ignored.
     c : float
@@ -242,11 +231,11 @@ def heat_weights(
     solved for all bones with one Cholesky factorisation. The solution is
     clipped to [0, 1] and each row scaled to sum 1.
     """
-    check_inputs(mesh, skeleton, "bone heat")
+    check_skeleton(skeleton, "bone heat")
     if fallback not in ("diffuse", "nearest"):
-        raise InputError(f"fallback must be 'diffuse' or 'nearest', got {fallback!r}", "fallback")
+        raise ParamError("fallback", f"fallback must be 'diffuse' or 'nearest', got {fallback!r}")
     if not c > 0 or not np.isfinite(c):
-        raise InputError(f"heat weight c must be a positive number, got {c}", "c")
+        raise ParamError("c", f"heat weight c must be a positive number, got {c}")
     st = Stages(progress)
     V, F = mesh.V, mesh.F
     BE = skeleton.BE
@@ -254,12 +243,12 @@ def heat_weights(
     warnings: list[str] = []
 
     st.start("visibility")
-    import igl
+    import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
 
     tree = igl.AABB()
     tree.init(V, F)
     used = np.unique(BE)
-    if _closed_oriented(F, mesh.n_vertices):
+    if is_closed_manifold(F):
         inside = inside_by_parity(tree, V, F, np.vstack([0.5 * (A + B), skeleton.C[used]]))
     else:  # an open surface has no inside: every bone may be seen
         inside = np.ones(len(BE) + len(used), bool)
@@ -291,9 +280,7 @@ def heat_weights(
     if fallback == "diffuse" and unreached.any():
         # No heat source at unseen vertices; their weights come from their
         # neighbours, except in a connected part where no vertex sees a bone.
-        from scipy.sparse.csgraph import connected_components
-
-        _, comp = connected_components(L, directed=False)
+        _, comp = connected_components(F, mesh.n_vertices)
         seen_comp = np.zeros(comp.max() + 1, bool)
         seen_comp[comp[~unreached]] = True
         H[unreached & seen_comp[comp]] = 0.0

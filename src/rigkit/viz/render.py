@@ -46,12 +46,38 @@ def view_matrix(view=(15.0, -60.0)) -> np.ndarray:
 
 
 def project(P, view) -> np.ndarray:
-    """Screen coordinates (k, 3): x, y and depth (larger is nearer)."""
+    """Screen coordinates of points.
+
+    Parameters
+    ----------
+    P : (k, 3) float array
+    view : (elevation, azimuth) in degrees (see :func:`view_matrix`).
+
+    Returns
+    -------
+    (k, 3) float array
+        Screen x, screen y and depth (larger is nearer), orthographic.
+    """
     return np.asarray(P, dtype=np.float64) @ view_matrix(view).T
 
 
 def new_figure(n: int = 1, size: float = 5.0, title: str | None = None):
-    """A figure with ``n`` side-by-side axes (returns fig, ax or fig, [axes])."""
+    """A figure with ``n`` side-by-side square axes, axis lines off.
+
+    Parameters
+    ----------
+    n : int
+        Panels.
+    size : float
+        Inches per panel.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    fig, ax
+        ``ax`` is one axes for ``n = 1``, else an array of ``n``.
+    """
     fig, axes = plt.subplots(1, n, figsize=(size * n, size), dpi=110)
     for ax in np.atleast_1d(axes):
         ax.set_aspect("equal")
@@ -101,7 +127,20 @@ def render_mesh(ax, V, F, face_colors=None, view=(15.0, -60.0), shade=True, alph
 
 
 def draw_skeleton(ax, C, BE, view=(15.0, -60.0), color="black", joint_color="gold", width=2.5):
-    """Draw bones as lines and joints as dots over whatever is on ``ax``."""
+    """Draw bones as lines and joints as dots over whatever is on ``ax``.
+
+    Parameters
+    ----------
+    ax : matplotlib axes
+    C : (j, 3) float array
+        Joints; only those on a bone are drawn.
+    BE : (b, 2) int array
+        Bones.
+    view : (elevation, azimuth) in degrees, the same as the mesh's.
+    color, joint_color : matplotlib colours
+    width : float
+        Bone line width in points.
+    """
     S = project(C, view)
     segs = S[np.asarray(BE)][:, :, :2]
     ax.add_collection(LineCollection(segs, colors=color, linewidths=width, zorder=5))
@@ -110,13 +149,13 @@ def draw_skeleton(ax, C, BE, view=(15.0, -60.0), color="black", joint_color="gol
 
 
 def bone_colors(b: int) -> np.ndarray:
-    """``b`` distinct RGB colours."""
+    """``b`` distinct RGB colours (b, 3) in [0, 1]: tab10, or tab20 beyond 10 bones (cycling after 20)."""
     cmap = plt.get_cmap("tab20" if b > 10 else "tab10")
     return np.asarray([cmap(i % cmap.N)[:3] for i in range(b)])
 
 
 def save_figure(fig, path) -> None:
-    """Write ``fig`` as PNG atomically and close it."""
+    """Write ``fig`` to ``path`` as a PNG (atomically: a reader never sees half a file) and close it."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", bbox_inches="tight")
     plt.close(fig)

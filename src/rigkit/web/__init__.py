@@ -1,10 +1,12 @@
 """``rigkit serve``: the web modeling studio (an ASGI app and the built front end it serves).
 
-:func:`rigkit.web.server.create_app` builds the app; :mod:`rigkit.web.studio`
-turns validated JSON requests into calls of the sketch library's
-:class:`~rigkit.sketch.model.RiggedModel` and its state into compact JSON.
-The front end's source is ``web/`` at the repository root; ``npm run build``
-there writes the bundle into ``static/`` beside this file.
+:func:`rigkit.web.server.create_app` builds the app (HTTP, sessions, limits);
+:mod:`rigkit.web.protocol` is the wire protocol (endpoints, operations, the
+state's JSON, request validation; documented in ``docs/web-api.md``);
+:mod:`rigkit.web.studio` turns validated requests into calls of the sketch
+library's :class:`~rigkit.sketch.model.RiggedModel`. The front end's source is
+``web/`` at the repository root; ``npm run build`` there writes the shipped
+bundle into ``static/`` beside this file, which the app only reads.
 """
 
 from __future__ import annotations

@@ -1,18 +1,8 @@
-"""The studio's ASGI app: sessions, size limits, validated JSON API, static front end.
+"""The studio's ASGI app: sessions, size limits, the validated JSON API, the built front end.
 
-Routes
-------
-``GET /``                     the single-page front end (``static/index.html``)
-``GET /static/...``           its built assets
-``GET /api/health``           ``{"ok": true, ...}``
-``GET /api/model``            the session's model state (``?posed=1`` adds posed positions)
-``POST /api/op``              one operation, ``{"op": "add_part", "stroke": [[x, y], ...], "view": {...}}``;
-                              answers the new state
-``GET /api/export.glb``       the rigged model as GLB
-``GET /api/session.json``     the session file (``RiggedModel.save``)
-``POST /api/session.json``    load a session file (JSON body)
-``POST /api/import?format=glb``  import a GLB (raw body)
-``POST /api/import?format=obj``  import ``{"obj": "...", "tgf": "..."}`` (TGF optional)
+The routes are :data:`rigkit.web.protocol.ENDPOINTS` (documented in
+``docs/web-api.md``); each session's requests go to its
+:class:`~rigkit.web.studio.Studio`.
 
 Sessions
 --------
@@ -27,9 +17,10 @@ Security
 Request bodies are limited (``max_body`` bytes, ``max_upload`` for imports
 and session files; 413 beyond), every field is validated before the library
 sees it (400 with ``{"error": message}`` otherwise, model unchanged), nothing
-a client sends is ever used as a file path (files are written to fresh
-temporary directories under fixed names and read back by the library), and
-the server binds to 127.0.0.1 unless told otherwise.
+a client sends is ever used as a file path (uploads are parsed from memory,
+nothing is written to disk), and the server binds to 127.0.0.1 unless told
+otherwise. The app writes nothing into the installed package: the front end
+is served read-only from ``static_dir``.
 """
 
 from __future__ import annotations
@@ -42,7 +33,9 @@ import secrets
 import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
+import numpy as np
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import Request
@@ -52,19 +45,18 @@ from starlette.staticfiles import StaticFiles
 
 from rigkit.core.errors import InputError
 from rigkit.web import STATIC_DIR
+from rigkit.web.protocol import (
+    COOKIE,
+    ENDPOINTS,
+    HEADER,
+    IDLE_TIMEOUT,
+    MAX_BODY,
+    MAX_SESSIONS,
+    MAX_UPLOAD,
+    UPLOAD_ROUTES,
+)
 from rigkit.web.studio import Studio
 
-COOKIE = "rigkit_session"
-HEADER = "x-rigkit-session"
-#: seconds a session may stay idle before it is freed
-DEFAULT_IDLE_TIMEOUT = 1800.0
-#: bytes accepted in an ordinary request body
-DEFAULT_MAX_BODY = 1 << 20
-#: bytes accepted for imports and session files
-DEFAULT_MAX_UPLOAD = 32 << 20
-#: sessions held at once (a new one beyond this is refused with 503)
-DEFAULT_MAX_SESSIONS = 64
-UPLOAD_PATHS = ("/api/import", "/api/session.json")
 log = logging.getLogger("rigkit.web")
 
 
@@ -89,7 +81,7 @@ class SessionStore:
         Sessions held at once.
     """
 
-    def __init__(self, factory, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_sessions: int = DEFAULT_MAX_SESSIONS):
+    def __init__(self, factory, idle_timeout: float = IDLE_TIMEOUT, max_sessions: int = MAX_SESSIONS):
         self.factory = factory
         self.idle_timeout = float(idle_timeout)
         self.max_sessions = int(max_sessions)
@@ -144,7 +136,7 @@ class BodyLimit:
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        limit = self.max_upload if scope["path"].startswith(UPLOAD_PATHS) else self.max_body
+        limit = self.max_upload if scope["path"].startswith(UPLOAD_ROUTES) else self.max_body
         headers = dict(scope.get("headers") or [])
         declared = headers.get(b"content-length")
         if declared is not None:
@@ -210,9 +202,21 @@ async def _send_error(send, status: int, message: str):
 
 
 # ---------------------------------------------------------------------- app
-def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DEFAULT_MAX_BODY,
-               max_upload: int = DEFAULT_MAX_UPLOAD, max_sessions: int = DEFAULT_MAX_SESSIONS,
-               studio_factory=None, warm: bool = True):
+class FrontEnd:
+    """The built front end's files from ``directory`` (read only), or 404 while it is not built."""
+
+    def __init__(self, directory: Path):
+        self.directory = Path(directory)
+        self.files = StaticFiles(directory=self.directory, check_dir=False)
+
+    async def __call__(self, scope, receive, send):
+        if not self.directory.is_dir():
+            return await PlainTextResponse("front end not built", 404)(scope, receive, send)
+        return await self.files(scope, receive, send)
+
+
+def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, max_upload: int = MAX_UPLOAD,
+               max_sessions: int = MAX_SESSIONS, studio_factory=None, warm: bool = True, static_dir=None):
     """Build the studio's ASGI application.
 
     Parameters
@@ -228,6 +232,10 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
     warm : bool
         At start-up, build one small part in a background thread, so that the
         first stroke does not pay for importing and initialising the library.
+    static_dir : str or Path, optional
+        The built front end (``index.html``, ``app.js``, ``style.css``); default
+        :data:`rigkit.web.STATIC_DIR`, where ``npm run build`` in ``web/``
+        writes it. Only read: a missing folder means ``GET /`` answers 503.
 
     Returns
     -------
@@ -235,13 +243,14 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
         An ASGI app; ``app.state.store`` is the :class:`SessionStore`.
     """
     store = SessionStore(studio_factory or Studio, idle_timeout, max_sessions)
+    static_dir = Path(STATIC_DIR if static_dir is None else static_dir)
 
     def session_of(request: Request) -> tuple[Session, bool]:
         sid = request.headers.get(HEADER) or request.cookies.get(COOKIE)
         return store.get(sid)
 
     def reply(session: Session, created: bool, response: Response) -> Response:
-        response.headers["X-Rigkit-Session"] = session.sid
+        response.headers[HEADER] = session.sid
         response.headers["Cache-Control"] = "no-store"
         if created:
             response.set_cookie(COOKIE, session.sid, httponly=True, samesite="strict", path="/")
@@ -284,16 +293,16 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
         req = await json_body(request)
         return JSONResponse(await run_in_threadpool(s.studio.apply, req))
 
-    async def status(request: Request, s: Session):
+    async def status(_request: Request, s: Session):
         st = s.studio
         return JSONResponse({"busy": st.busy, "rev": st.rev, "sessions": len(store)})
 
-    async def export(request: Request, s: Session):
+    async def export(_request: Request, s: Session):
         data = await run_in_threadpool(s.studio.glb)
         return Response(data, media_type="model/gltf-binary",
                         headers={"Content-Disposition": 'attachment; filename="rigkit-model.glb"'})
 
-    async def session_get(request: Request, s: Session):
+    async def session_get(_request: Request, s: Session):
         text = await run_in_threadpool(s.studio.session_json)
         return Response(text, media_type="application/json",
                         headers={"Content-Disposition": 'attachment; filename="rigkit-session.json"'})
@@ -321,11 +330,11 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
             return JSONResponse(await run_in_threadpool(s.studio.import_obj_tgf, req["obj"], tgf))
         raise InputError("format must be 'glb' or 'obj'", "format")
 
-    async def health(request: Request):
-        return JSONResponse({"ok": True, "sessions": len(store), "static": (STATIC_DIR / "index.html").is_file()})
+    async def health(_request: Request):
+        return JSONResponse({"ok": True, "sessions": len(store), "static": (static_dir / "index.html").is_file()})
 
-    async def index(request: Request):
-        page = STATIC_DIR / "index.html"
+    async def index(_request: Request):
+        page = static_dir / "index.html"
         if not page.is_file():
             return PlainTextResponse("front end not built: run `npm install && npm run build` in web/", 503)
         return FileResponse(page, headers={"Cache-Control": "no-store"})
@@ -336,7 +345,7 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
             store.sweep()
 
     @contextlib.asynccontextmanager
-    async def lifespan(app):
+    async def lifespan(_app):
         if warm:
             threading.Thread(target=warm_up, name="rigkit-warm-up", daemon=True).start()
         t = asyncio.get_running_loop().create_task(reaper())
@@ -345,19 +354,18 @@ def create_app(*, idle_timeout: float = DEFAULT_IDLE_TIMEOUT, max_body: int = DE
         finally:
             t.cancel()
 
-    routes = [
-        Route("/", index),
-        Route("/api/health", health),
-        Route("/api/model", endpoint(model)),
-        Route("/api/status", endpoint(status)),
-        Route("/api/op", endpoint(op), methods=["POST"]),
-        Route("/api/export.glb", endpoint(export)),
-        Route("/api/session.json", endpoint(session_get), methods=["GET"]),
-        Route("/api/session.json", endpoint(session_post), methods=["POST"]),
-        Route("/api/import", endpoint(import_), methods=["POST"]),
-    ]
-    STATIC_DIR.mkdir(parents=True, exist_ok=True)
-    routes.append(Mount("/static", app=StaticFiles(directory=STATIC_DIR), name="static"))
+    handlers = {"index": index, "health": health, "model": model, "status": status, "op": op, "export": export,
+                "session_get": session_get, "session_post": session_post, "import": import_}
+    routes, seen = [], set()
+    for e in ENDPOINTS:  # the protocol's table is the one list of routes
+        if (e.method, e.route) in seen:
+            continue
+        seen.add((e.method, e.route))
+        if e.name == "static":
+            routes.append(Mount("/static", app=FrontEnd(static_dir), name="static"))
+        else:
+            h = handlers[e.name]
+            routes.append(Route(e.route, endpoint(h) if e.session else h, methods=[e.method]))
     app = Starlette(routes=routes, lifespan=lifespan)
     app.state.store = store
     return BodyLimitApp(app, store, max_body, max_upload)
@@ -373,18 +381,9 @@ class BodyLimitApp(BodyLimit):
 
 
 def warm_up() -> None:
-    """Import the sketch library and build one small part (in a throwaway model)."""
-    import numpy as np
-
+    """Build one small part in a throwaway model (the library's first call initialises its caches)."""
     try:
         t = np.linspace(0, 2 * np.pi, 60, endpoint=False)
         Studio().apply({"op": "add_part", "stroke": np.c_[400 + 120 * np.cos(t), 300 + 50 * np.sin(t)].tolist()})
     except Exception:  # never fatal: the first real request will report the problem
         log.warning("warm-up failed", exc_info=True)
-
-
-def serve(host: str = "127.0.0.1", port: int = 8000, **kw) -> None:
-    """Run the studio with uvicorn (blocking)."""
-    import uvicorn
-
-    uvicorn.run(create_app(**kw), host=host, port=port, log_level="warning")

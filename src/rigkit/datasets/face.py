@@ -1,14 +1,15 @@
-"""Synthetic actors for tests and benchmarks: an identity, actor-specific blendshapes and scans.
+"""Synthetic faces for the demo, tests and benchmarks: a toy generic rig, actors and their scans.
 
 No public set of real per-actor scans in a generic model's topology exists, so
 the face pipeline is checked against actors synthesised from a generic model
-(ICT-FaceKit by default): the actor's neutral is the generic neutral plus a
+(ICT-FaceKit, :func:`rigkit.face.files.load_ict`, or the toy sheet of
+:func:`make_toy_generic`): the actor's neutral is the generic neutral plus a
 random combination of identity modes, its "true" blendshapes are the generic
 ones transferred onto it plus smooth actor-specific changes, and its scans are
 a capture session (one requested expression per scan, few shapes at strong
 weights) made from the true blendshapes, moved rigidly, plus noise. See
-:func:`make_synthetic_actor` for every choice and :func:`blendshape_error` for
-the metric.
+:func:`make_synthetic_actor` for every choice, and
+:func:`rigkit.face.metrics.blendshape_error` for the metric.
 """
 
 from __future__ import annotations
@@ -20,45 +21,12 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from rigkit.core.errors import InputError
-from rigkit.face.blendshapes import BlendshapeRig
+from rigkit.core.mesh import Mesh
+from rigkit.core.topology import fan_triangulate
+from rigkit.face.blendshapes import BlendshapeRig, GenericModel
+from rigkit.face.pipeline import default_anchors
 from rigkit.face.transfer import GradientOperator, deformation_transfer
-
-
-def quads_to_triangles(Q) -> tuple[np.ndarray, np.ndarray]:
-    """Fan-triangulate quads (p, 4) as the OBJ reader does: triangles (2p, 3) and their quad."""
-    Q = np.asarray(Q, dtype=np.int64)
-    F = np.stack([Q[:, [0, 1, 2]], Q[:, [0, 2, 3]]], axis=1).reshape(-1, 3)
-    return F, np.repeat(np.arange(len(Q)), 2)
-
-
-@dataclass
-class GenericModel:
-    """A generic blendshape rig plus what a synthetic actor needs: identity modes and a rigid mask."""
-
-    rig: BlendshapeRig
-    identity_deltas: np.ndarray
-    rigid: np.ndarray
-
-
-def load_ict(path) -> GenericModel:
-    """The ICT-FaceKit skin crop (``ict_skin_blendshapes.npz``) as a :class:`GenericModel`.
-
-    The rigid mask is ICT's ``rigid_verts`` minus the few that an expression
-    moves by more than 2 % of the largest offset (e.g. near the jaw).
-    """
-    p = Path(path)
-    if not p.is_file():
-        raise InputError("ICT blendshape file not found", p)
-    d = np.load(p)
-    V = d["neutral"].astype(np.float64)
-    Q = d["faces"].astype(np.int64)
-    F, owner = quads_to_triangles(Q)
-    E = d["expression_deltas"].astype(np.float64)
-    rig = BlendshapeRig(V, E, [str(s) for s in d["expression_names"]], F, [q for q in Q], owner, source=str(p))
-    motion = np.linalg.norm(E, axis=2).max(axis=0)
-    rv = d["rigid_verts"].astype(np.int64)
-    rigid = rv[motion[rv] <= 0.02 * motion.max()]
-    return GenericModel(rig, d["identity_deltas"].astype(np.float64), rigid)
+from rigkit.io import write_mesh
 
 
 def _bump(V, c, rho):
@@ -79,7 +47,7 @@ def make_toy_generic(nx: int = 17, ny: int = 15) -> GenericModel:
     i, j = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1))
     a = (j * nx + i).ravel()
     Q = np.stack([a, a + 1, a + nx + 1, a + nx], axis=1)
-    F, owner = quads_to_triangles(Q)
+    F, owner = fan_triangulate(Q)
     ez, ey = np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0])
     spec = [
         ("browUp_L", (0.45, 0.45), 0.3, 0.12 * ey),
@@ -127,7 +95,6 @@ def _smooth_field(V, rng, n_centres, sigma, dim):
     K = np.exp(-np.sum((V[:, None] - c[None]) ** 2, axis=2) / (2 * sigma**2))  # (n, L)
     f = K @ rng.normal(size=(n_centres, dim))
     return f / (np.abs(f).max() or 1.0)
-
 
 
 def expression_units(names) -> list[list[int]]:
@@ -229,7 +196,7 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     Parameters
     ----------
     model : GenericModel
-        Generic rig, identity modes and rigid mask (:func:`load_ict`, :func:`make_toy_generic`).
+        Generic rig, identity modes and rigid mask (:func:`rigkit.face.files.load_ict`, :func:`make_toy_generic`).
     seed : int
         Seed of every random choice.
     n_scans, n_holdout : int
@@ -306,8 +273,6 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     k = g.n_shapes
     nid = len(model.identity_deltas)
     N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
-    from rigkit.face.pipeline import default_anchors
-
     op = GradientOperator(N, g.F, fixed=default_anchors(g))
     T, _ = deformation_transfer(g.neutral, g.deltas, N, g.F, operator=op)
     diag = float(np.linalg.norm(N.max(0) - N.min(0)))
@@ -340,40 +305,34 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
                           scans[n_scans:], W[n_scans:], requested=requested[:n_scans].astype(float))
 
 
-def naive_copy(generic: BlendshapeRig, neutral) -> np.ndarray:
-    """The generic offsets copied onto an actor, turned into the actor's frame (rotation of the best similarity)."""
-    from rigkit.face.align import procrustes
+def write_toy_face(out) -> Path:
+    """Write the toy face example that ``rigkit demo`` and the README run ``rigkit face`` on.
 
-    R, _, _ = procrustes(generic.neutral, np.asarray(neutral, dtype=np.float64), scale=True)
-    return generic.deltas @ R.T
-
-
-def moving_vertices(deltas, threshold: float = 0.01) -> np.ndarray:
-    """Vertices some shape moves by more than ``threshold`` times that shape's largest offset."""
-    nrm = np.linalg.norm(np.asarray(deltas), axis=2)  # (k, n)
-    return np.nonzero((nrm > threshold * nrm.max(axis=1, keepdims=True)).any(axis=0))[0]
-
-
-def blendshape_error(estimate, true, shapes=None, vertices=None) -> float:
-    """Relative blendshape error ``sqrt(sum_i ||B_i - B*_i||^2 / sum_i ||B*_i||^2)``.
+    The toy generic rig (:func:`make_toy_generic`) as ``generic/neutral.obj``
+    plus one OBJ per blendshape, a synthetic actor's neutral ``actor.obj`` and
+    its 8 scans ``scans/scan00.obj`` ... (seed 3, at most 3 shapes per scan),
+    all as quad OBJs of one topology.
 
     Parameters
     ----------
-    estimate, true : (k, n, 3) float arrays
-        Estimated and true offsets, both in the actor's frame.
-    shapes : int or bool array, optional
-        Shapes to include (default all), e.g. those active in some scan.
-    vertices : int array, optional
-        Vertices to include (default :func:`moving_vertices` of ``true``: the
-        face, not the back of the head that no shape moves).
+    out : str or Path
+        Folder to write into (created).
 
-    Notes
-    -----
-    The ratio of norms, not of squared norms (which would make "half" easier).
+    Returns
+    -------
+    Path
+        ``out``.
     """
-    E, T = np.asarray(estimate, dtype=np.float64), np.asarray(true, dtype=np.float64)
-    if shapes is not None:
-        E, T = E[shapes], T[shapes]
-    v = moving_vertices(true) if vertices is None else vertices
-    den = float(np.sum(T[:, v] ** 2))
-    return float(np.sqrt(np.sum((E[:, v] - T[:, v]) ** 2) / den)) if den > 0 else 0.0
+    out = Path(out)
+    (out / "generic").mkdir(parents=True, exist_ok=True)
+    (out / "scans").mkdir(exist_ok=True)
+    a = make_synthetic_actor(make_toy_generic(), seed=3, n_scans=8, n_holdout=0, active=3)
+    g = a.generic
+    mesh = Mesh(g.neutral, g.F, g.polygons, g.face_polygon)
+    write_mesh(out / "generic" / "neutral.obj", mesh)
+    for name, d in zip(g.names, g.deltas):
+        write_mesh(out / "generic" / f"{name}.obj", mesh, g.neutral + d)
+    write_mesh(out / "actor.obj", mesh, a.neutral)
+    for j, s in enumerate(a.scans):
+        write_mesh(out / "scans" / f"scan{j:02d}.obj", mesh, s)
+    return out

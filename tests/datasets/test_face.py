@@ -1,18 +1,18 @@
+"""rigkit.datasets.face: synthetic actors (capture-session scans, actor-specific changes) and the toy face."""
+
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
 
 from rigkit.core.errors import InputError
+from rigkit.datasets.face import expression_units, make_synthetic_actor, make_toy_generic, unit_regions, write_toy_face
+from rigkit.face.files import read_generic_dir, read_scans, read_target
 from rigkit.face.pipeline import default_anchors
-from rigkit.face.synthetic import (
-    blendshape_error,
-    expression_units,
-    make_synthetic_actor,
-    moving_vertices,
-    naive_copy,
-    unit_regions,
-)
 from rigkit.face.transfer import deformation_transfer
+
+
+@pytest.fixture(scope="module")
+def toy():
+    return make_toy_generic()
 
 
 def test_units_and_regions_of_the_toy(toy):
@@ -37,6 +37,10 @@ def test_expression_scans_are_capture_session_like(toy):
     # anything else is a weak unintended co-activation, at most one per scan
     extra = (W > 0) & ~req
     assert extra.sum(1).max() <= 1 and ((W[extra] >= 0.05) & (W[extra] <= 0.2)).all()
+    # held-back scans perform units too (drawn at random): 1 to 3 requested shapes plus at most one weak extra
+    H = a.holdout_weights
+    assert H.shape == (5, g.n_shapes) and a.holdout_scans.shape == (5, g.n_vertices, 3)
+    assert ((H > 0.2).sum(1) >= 1).all() and ((H > 0).sum(1) <= 3 + 1).all() and H.max() <= 1.0
     # the identity and the true shapes of a seed do not depend on the kind of scans
     b = make_synthetic_actor(toy, seed=7, n_scans=10, n_holdout=5, active=3, kind="mixes")
     assert np.array_equal(a.neutral, b.neutral) and np.array_equal(a.true_deltas, b.true_deltas)
@@ -57,24 +61,29 @@ def test_actor_changes_are_orthogonal_local_and_sized(toy):
         assert np.abs(C[i][still]).max() == 0.0  # changes only where the shape moves
 
 
-def test_blendshape_error_closed_forms(toy):
+def test_toy_generic_is_a_symmetric_sheet_with_a_still_top_band(toy):
     g = toy.rig
-    D = g.deltas
-    assert np.isclose(blendshape_error(1.5 * D, D), 0.5)
-    E = D.copy()
-    E[0] *= 2.0
-    assert np.isclose(blendshape_error(E, D, shapes=[0]), 1.0) and blendshape_error(E, D, shapes=[1, 2]) == 0.0
-    assert np.isclose(blendshape_error(E, D), np.linalg.norm(D[0]) / np.linalg.norm(D))
-    # vertices that no true shape moves do not count
-    v = moving_vertices(D)
-    still = np.setdiff1d(np.arange(g.n_vertices), v)
-    assert len(still) > 0
-    F = D.copy()
-    F[:, still] += 1.0
-    assert blendshape_error(F, D) == 0.0 and blendshape_error(F, D, vertices=np.arange(g.n_vertices)) > 1.0
+    V = g.neutral
+    # mirror x -> -x maps the sheet onto itself, and each _L shape onto its _R twin (x offset mirrored)
+    order = np.lexsort((V[:, 1], V[:, 0]))
+    mirror = np.lexsort((V[:, 1], -V[:, 0]))
+    perm = np.empty(len(V), int)
+    perm[order] = mirror
+    assert np.allclose(V[perm] * [-1, 1, 1], V)
+    for s in ("browUp", "smile"):
+        L, R = g.deltas[g.index(s + "_L")], g.deltas[g.index(s + "_R")]
+        assert np.allclose(L[perm] * [-1, 1, 1], R)
+    assert np.abs(g.deltas[:, toy.rigid]).max() == 0.0 and len(toy.rigid) >= 3
+    assert g.polygons is not None and len(g.F) == 2 * len(g.polygons)
 
 
-def test_naive_copy_is_in_the_actor_frame(toy):
-    g = toy.rig
-    R = Rotation.from_rotvec([0.2, -0.4, 0.1]).as_matrix()
-    assert np.allclose(naive_copy(g, 2.0 * g.neutral @ R.T + 3.0), g.deltas @ R.T)
+def test_write_toy_face_round_trips_through_the_face_readers(tmp_path):
+    out = write_toy_face(tmp_path / "toy")
+    generic, combos = read_generic_dir(out / "generic")
+    names, scans = read_scans(out / "scans", generic)
+    target = read_target(out / "actor.obj", generic)
+    a = make_synthetic_actor(make_toy_generic(), seed=3, n_scans=8, n_holdout=0, active=3)
+    assert combos == {} and sorted(generic.names) == sorted(a.generic.names)
+    assert names == [f"scan{j:02d}" for j in range(8)]
+    assert np.allclose(scans, a.scans, atol=1e-5) and np.allclose(target.V, a.neutral, atol=1e-5)
+    assert len(target.polygons) == len(a.generic.polygons)  # written as quads

@@ -1,0 +1,211 @@
+"""The bottom of ``rigkit.sketch``: the canvas, the parameters, the views, a rigged part and its weights.
+
+Every other sketch module imports from here; this module imports no other
+sketch module.
+
+Coordinates
+-----------
+Strokes are canvas pixels ``(x, y)`` with y pointing down. A view is a camera
+orientation (orthographic); the default front view looks along world ``-z``
+with canvas right = world ``+x`` and canvas up = world ``+y``. A canvas point
+maps to the camera plane through the world origin as
+
+``u = (x - width / 2) / S``, ``v = -(y - height / 2) / S``, ``S = max(width, height) / 2``,
+
+and to the world as ``R @ (u, v, 0)`` with ``R`` the view's world-from-camera
+rotation (identity for the front view). So the front view maps canvas
+``(x, y)`` to world ``((x - w/2)/S, -(y - h/2)/S, 0)``: the canvas spans
+``[-1, 1]`` along its longer side. Inflated parts are symmetric about that
+plane (depth along the view direction).
+
+Parameters in pixels (isodistance 10, remeshing length 10) are *reference
+pixels* of a 800 x 600 canvas (diagonal 1000) and scale with the canvas
+diagonal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+from rigkit.core.mesh import Mesh
+from rigkit.core.params import Params, check_choice, check_number
+from rigkit.core.rig import Rig
+from rigkit.core.skeleton import Skeleton
+from rigkit.core.transforms import quat_normalize, quat_to_matrix
+from rigkit.skinning.heat import heat_weights
+
+#: the diagonal (pixels) of the 800 x 600 reference canvas of the pixel parameters
+REFERENCE_DIAGONAL = 1000.0
+
+#: weights below this are set to zero (and rows renormalised) after a solve
+PRUNE = 1e-4
+
+REMESHERS = ("profile", "botsch")
+
+
+@dataclass(frozen=True)
+class SketchParams(Params):
+    """Parameters of part creation and editing (RigMesh's defaults, reference pixels).
+
+    Attributes
+    ----------
+    isodistance : float
+        Arc length between resampled stroke points (10 px), > 0.
+    laplacian_iterations, laplacian_rate : int, float
+        Topological Laplacian smoothing of the chordal axis and of the lifted
+        surface (10 iterations >= 0, rate 0.5 in [0, 1]).
+    smoothing_factor : int
+        Smoothing iterations of the inflated heights (away from the rim) and
+        near a cut or merge seam (5, >= 0).
+    remesh_iterations : int
+        Botsch-Kobbelt isotropic remeshing iterations (3, >= 0), used when
+        ``remesher == "botsch"``.
+    remesh_length : float
+        Target edge length (10 px), > 0.
+    remesher : {"profile", "botsch"}
+        ``"profile"`` (default): the interior samples are laid out at the
+        remeshing length on the lifted surface (profile warp plus relaxation
+        with exact re-projection), which gives near-isotropic triangles in a
+        few milliseconds; ``"botsch"``: in addition run ``remesh_botsch``
+        (slower: about 0.2 s for 5k faces).
+    prune, spur, dp, contract : float
+        Skeleton simplification thresholds (multiples of the local radius,
+        see :mod:`rigkit.sketch.skeletonize`): ``prune`` and ``dp`` > 0,
+        ``spur`` and ``contract`` >= 0.
+
+    Examples
+    --------
+    >>> SketchParams().replace(remesher="botsch").remesher
+    'botsch'
+    >>> SketchParams(laplacian_rate=1.5)
+    Traceback (most recent call last):
+    ...
+    rigkit.core.params.ParamError: laplacian_rate: must be in [0, 1], got 1.5
+    """
+
+    isodistance: float = 10.0
+    laplacian_iterations: int = 10
+    laplacian_rate: float = 0.5
+    smoothing_factor: int = 5
+    remesh_iterations: int = 3
+    remesh_length: float = 10.0
+    remesher: str = "profile"
+    prune: float = 1.1
+    spur: float = 2.0
+    dp: float = 0.5
+    contract: float = 1.0
+
+    def validate(self) -> None:
+        check_number("isodistance", self.isodistance, lo=0, lo_open=True)
+        check_number("laplacian_iterations", self.laplacian_iterations, lo=0, integer=True)
+        check_number("laplacian_rate", self.laplacian_rate, lo=0, hi=1)
+        check_number("smoothing_factor", self.smoothing_factor, lo=0, integer=True)
+        check_number("remesh_iterations", self.remesh_iterations, lo=0, integer=True)
+        check_number("remesh_length", self.remesh_length, lo=0, lo_open=True)
+        check_choice("remesher", self.remesher, REMESHERS)
+        check_skeleton_thresholds(self.prune, self.spur, self.dp, self.contract)
+
+
+def check_skeleton_thresholds(prune, spur, dp, contract) -> None:
+    """Raise :class:`~rigkit.core.params.ParamError` unless ``prune, dp > 0`` and ``spur, contract >= 0``."""
+    check_number("prune", prune, lo=0, lo_open=True)
+    check_number("spur", spur, lo=0)
+    check_number("dp", dp, lo=0, lo_open=True)
+    check_number("contract", contract, lo=0)
+
+
+# ----------------------------------------------------------------------- views
+def view_rotation(view, source="view") -> np.ndarray:
+    """World-from-camera rotation (3, 3) of a view.
+
+    ``view`` is ``None`` (front), ``{"quat": [x, y, z, w]}`` (camera
+    orientation, as three.js' ``camera.quaternion``) or ``{"yaw": deg,
+    "pitch": deg}`` (orbit about world ``y``, then about the camera's ``x``).
+    """
+    if view is None:
+        return np.eye(3)
+    if not isinstance(view, dict):
+        raise InputError("view must be an object with 'quat' or 'yaw'/'pitch'", source)
+    if "quat" in view:
+        q = quat_normalize(np.asarray([view["quat"]], dtype=np.float64).reshape(1, 4), source)
+        return quat_to_matrix(q)[0]
+    try:
+        yaw = np.deg2rad(float(view.get("yaw", 0.0)))
+        pitch = np.deg2rad(float(view.get("pitch", 0.0)))
+    except (TypeError, ValueError):
+        raise InputError("view yaw/pitch must be numbers (degrees)", source) from None
+    if not (np.isfinite(yaw) and np.isfinite(pitch)):
+        raise InputError("view yaw/pitch must be finite", source)
+    cy, sy, cp, sp_ = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch)
+    Ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    Rx = np.array([[1, 0, 0], [0, cp, -sp_], [0, sp_, cp]])
+    return Ry @ Rx
+
+
+@dataclass(frozen=True)
+class Canvas:
+    """Canvas size and the pixel <-> world mapping."""
+
+    width: float = 800.0
+    height: float = 600.0
+
+    @property
+    def S(self) -> float:
+        return max(self.width, self.height) / 2.0
+
+    @property
+    def px_scale(self) -> float:
+        """Canvas pixels per reference pixel."""
+        return float(np.hypot(self.width, self.height)) / REFERENCE_DIAGONAL
+
+    def to_camera(self, P) -> np.ndarray:
+        """Canvas points (n, 2) -> camera-plane points (n, 2) in canvas pixels, y up, centred."""
+        P = np.asarray(P, dtype=np.float64)
+        return np.stack([P[:, 0] - self.width / 2.0, -(P[:, 1] - self.height / 2.0)], axis=1)
+
+    def to_world(self, P, R=None) -> np.ndarray:
+        """Canvas points (n, 2) -> world points (n, 3) on the view plane through the origin."""
+        Q = self.to_camera(P) / self.S
+        X = np.column_stack([Q, np.zeros(len(Q))])
+        return X if R is None else X @ R.T
+
+
+# ----------------------------------------------------------------------- parts
+@dataclass(frozen=True, eq=False)
+class Part(Rig):
+    """One rigged piece of the model: a :class:`~rigkit.core.rig.Rig` with the stroke it was drawn from.
+
+    Attributes
+    ----------
+    mesh : Mesh
+        Closed manifold genus-0 surface (world coordinates).
+    skeleton : Skeleton
+        A tree of bones inside the mesh.
+    W : (n, b) float array
+        Weights, rows summing to one (read-only).
+    outline : (k, 3) float array or None
+        The stroke polygon in world coordinates (for the IoU), while the part
+        is as it was drawn (dropped by cut and merge).
+    view : (3, 3) float array
+        The view it was drawn in.
+    """
+
+    outline: np.ndarray | None = None
+    view: np.ndarray = field(default_factory=lambda: np.eye(3))
+
+
+def prune(W, threshold=PRUNE):
+    """Zero tiny weights and renormalise rows (rows that would vanish are kept)."""
+    W = np.where(W < threshold, 0.0, W)
+    W = np.clip(W, 0.0, None)
+    s = W.sum(axis=1, keepdims=True)
+    return W / np.where(s > 0, s, 1.0)
+
+
+def part_weights(V, F, C, BE) -> np.ndarray:
+    """Weights (n, b) of a part: bone heat (:func:`rigkit.skinning.heat.heat_weights`), tiny weights pruned."""
+    res = heat_weights(Mesh(V, F, check_degenerate=False), Skeleton(C, BE))
+    return prune(np.asarray(res.W))
