@@ -39,8 +39,8 @@ from pathlib import Path
 import numpy as np
 
 from rigkit.face.pipeline import FaceParams, build_face_rig, default_anchors, fit_scans
-from rigkit.face.refine import prior_weights, refine_gradients
-from rigkit.datasets.face import make_synthetic_actor
+from rigkit.face.refine import locality_weights, refine_offsets
+from rigkit.datasets.face import make_synthetic_actor, make_varied_actor
 from rigkit.face.files import load_ict
 from rigkit.face.metrics import blendshape_error, naive_copy
 from rigkit.face.transfer import GradientOperator
@@ -49,18 +49,78 @@ ROOT = Path(__file__).resolve().parents[1]
 NPZ = ROOT.parent / "shared" / "data" / "faces" / "ict" / "ict_skin_blendshapes.npz"
 
 
-def loop_baseline(W, G, Dstar, beta, kappa, theta, n_faces=1000):
-    """Seconds per iteration of the per-face solve written as a Python loop, extrapolated."""
-    k = Dstar.shape[0]
-    m = Dstar.shape[1]
-    w = beta * prior_weights(Dstar[:, :n_faces], kappa, theta)
-    P = W.T @ W
+def loop_baseline(W, R, lam, beta, n_vertices=500):
+    """Seconds of the per-vertex refinement solve written as a Python loop over vertices, extrapolated."""
+    n = R.shape[1]
     t = time.perf_counter()
-    for f in range(n_faces):
-        M = P + np.diag(w[:, f])
-        rhs = W.T @ G[:, f].reshape(len(W), 9) + w[:, f, None] * Dstar[:, f].reshape(k, 9)
-        np.linalg.solve(M, rhs)
-    return (time.perf_counter() - t) * m / n_faces
+    for v in range(n_vertices):
+        M = W.T @ W + beta * np.diag(lam[:, v])
+        np.linalg.solve(M, W.T @ R[:, v])
+    return (time.perf_counter() - t) * n / n_vertices
+
+
+def shape_errors(D, true, obs):
+    """Mean over the observed shapes of ``||B - B_true|| / ||B_true||`` (all vertices), as is and best-scaled."""
+    e, es = [], []
+    for i in np.nonzero(obs)[0]:
+        B, T = D[i], true[i]
+        c = float(np.sum(B * T) / max(np.sum(B * B), 1e-300))
+        e.append(np.linalg.norm(B - T) / np.linalg.norm(T))
+        es.append(np.linalg.norm(c * B - T) / np.linalg.norm(T))
+    return float(np.mean(e)), float(np.mean(es))
+
+
+def evaluate_varied(model, seed, setup, noise, params):
+    """One of the issue's held-out set-ups: table rows of shape error (as is, best-scaled) and held-back fit."""
+    a = make_varied_actor(model, seed=seed, setup=setup, noise=noise)
+    g, obs = a.generic, a.observed
+    guesses = None if a.requested is None else np.where(a.requested > 0, 1.0, np.nan)
+    res, t = timed(g, a.neutral, a.scans, params, rigid=a.rigid, weights_init=guesses)
+    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0), rigid=a.rigid,
+                            weights_init=np.where(a.weights > 0, a.weights, np.nan))
+
+    def held(D):
+        return float(np.sqrt(np.mean(fit_scans(a.neutral, D, a.holdout_scans, a.rigid, params)[3] ** 2)))
+
+    naive = naive_copy(g, a.neutral)
+    e0, s0 = shape_errors(naive, a.true_deltas, obs)
+    h0 = held(naive)
+    rows = [("naive copy", naive), ("deformation transfer", res.prior_deltas), ("refined (rigkit face)", res.rig.deltas),
+            ("oracle: refined with the true weights", oracle.rig.deltas), ("true shapes", a.true_deltas)]
+    out = {}
+    for name, D in rows:
+        e, es = shape_errors(D, a.true_deltas, obs)
+        out[name] = (e / e0, es / s0, held(D) / h0)
+    ref = res.refinement_dict()
+    return out, t, res, ref, int(obs.sum())
+
+
+def print_varied(model, seeds, params):
+    """The issue's three set-ups on held-out actors, one table per set-up, every seed a column group."""
+    setups = [("blind: random mixes of 2-5 shapes at 0.3-1, no guesses, noise 0.1 mm", "blind", 0.01),
+              ("capture session: 1-2 requested shapes at 0.6-1, guesses = requested at 1, noise 0.1 mm",
+               "session", 0.01),
+              ("blind mixes, noise 0.5 mm", "blind", 0.05)]
+    worst = {}
+    for title, setup, noise in setups:
+        print(f"\n### {title}\n")
+        print("ratios to the naive copy: shape error (all vertices, mean over the shapes some training scan uses) | "
+              "the same after the best per-shape scale | held-back scan fit (12 scans, weights and alignment fitted "
+              "blind against each rig)\n")
+        results = {sd: evaluate_varied(model, sd, setup, noise, params) for sd in seeds}
+        print("| rig | " + " | ".join(f"seed {sd}: shape / scaled / held-back" for sd in seeds) + " |")
+        print("|---|" + "---|" * len(seeds))
+        for name in results[seeds[0]][0]:
+            cells = [" / ".join(f"{x:.3f}" for x in results[sd][0][name]) for sd in seeds]
+            print(f"| {name} | " + " | ".join(cells) + " |")
+        for sd in seeds:
+            out, t, res, ref, nobs = results[sd]
+            r = out["refined (rigkit face)"]
+            worst[(setup, noise, sd)] = r
+            print(f"\nseed {sd}: {t:.1f} s; {nobs} shapes in some training scan; beta {ref['beta']}; refined "
+                  f"{len(ref['refined'])} shapes ({len(ref['untested'])} untested by the folds); cross-validated "
+                  f"held-out fit {ref['heldout_fit_vs_transfer']:.3f}x transfer; rounds kept {ref['kept_round']}")
+    return worst
 
 
 def timed(*args, **kw):
@@ -77,7 +137,7 @@ def evaluate(a, title, params):
     res_n, t_n = timed(g, a.neutral, a.scans, params, rigid=a.rigid)
     res_g, t_g = timed(g, a.neutral, a.scans, params, rigid=a.rigid, weights_init=guesses)
     # the oracle is held at the true weights (and their support) in every iteration
-    oracle = build_face_rig(g, a.neutral, a.scans, FaceParams(closeness=100.0, closeness_final=100.0),
+    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0),
                             rigid=a.rigid, weights_init=np.where(a.weights > 0, a.weights, np.nan))
 
     def holdout(deltas):
@@ -122,9 +182,19 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-old", action="store_true", help="skip the old (random mixes) set-up")
+    ap.add_argument("--varied-seeds", default="2,3,4", help="seeds of the held-out actors (seed 1 was used to tune)")
+    ap.add_argument("--only-varied", action="store_true", help="only the issue-15 held-out set-ups")
     args = ap.parse_args()
     model = load_ict(NPZ)
     params = FaceParams()
+    seeds = [int(x) for x in args.varied_seeds.split(",") if x]
+    print("## held-out actors (identity from every ICT identity mode; per-shape scale 0.76-1.35, spatially varying "
+          "gain, offsets off each shape's direction; 24 training + 12 held-back scans with head motion)")
+    worst = print_varied(model, seeds, params)
+    over = {k: v for k, v in worst.items() if max(v[0], v[2]) > 1.0}
+    print(f"\n- never above 1.0x naive (shape error and held-back fit): {'met' if not over else 'NOT met: ' + str(over)}")
+    if args.only_varied:
+        return
     a = make_synthetic_actor(model, seed=args.seed, n_scans=24, n_holdout=8)
     print(f"## rigkit face on a synthetic ICT actor, seed {args.seed}")
     res, total, res_g, total_g, real = evaluate(a, "realistic set-up (capture session: one expression per scan)",
@@ -144,29 +214,27 @@ def main():
           f"**{total_g:.2f}** |")
 
     # speed baseline in the same run
-    op = GradientOperator(a.neutral, g.F, fixed=default_anchors(g))
     t = time.perf_counter()
     GradientOperator(a.neutral, g.F, fixed=default_anchors(g))
     t_op = time.perf_counter() - t
-    G = (np.einsum("bij,btjk->btik", res.rotations, op.gradients(a.scans) + np.eye(3)) - np.eye(3))
-    Dstar = op.gradients(a.neutral + res.prior_deltas)
-    beta = params.schedule("beta", params.iterations)
+    lam = locality_weights(res.prior_deltas, params.kappa, params.theta)
+    al = np.einsum("bij,bnj->bni", res.rotations, a.scans) + res.translations[:, None]
+    Rs = al - a.neutral - np.tensordot(res.weights, res.prior_deltas, axes=(1, 0))
     t = time.perf_counter()  # batched solve timed next to the loop (the machine is shared)
-    refine_gradients(res.weights, G, Dstar, beta, params.kappa, params.theta, chunk=params.chunk)
+    refine_offsets(res.weights, Rs, lam, 0.05, chunk=params.chunk)
     t_batch = time.perf_counter() - t
-    t_loop = loop_baseline(res.weights, G, Dstar, beta, params.kappa, params.theta)
-    t_pos = res.times["positions"] / max(res.iterations_run, 1)
-    print("\n| per iteration | batched (ours) | baseline | ratio |")
+    t_loop = loop_baseline(res.weights, Rs, lam, 0.05)
+    print("\n| per refinement solve | batched (ours) | baseline | ratio |")
     print("|---|---|---|---|")
-    print(f"| per-face gradient solve, {g.F.shape[0]} triangles | {t_batch:.2f} s | {t_loop:.2f} s "
-          f"(Python loop, extrapolated from 1000) | {t_loop / t_batch:.1f}x |")
-    print(f"| positions from gradients, {g.n_shapes} shapes | {t_pos:.2f} s (one factorisation, multi-RHS) | "
-          f"{t_op * g.n_shapes + t_pos:.2f} s (refactorise per shape) | {(t_op * g.n_shapes + t_pos) / t_pos:.1f}x |")
+    print(f"| per-vertex solve, {g.n_vertices} vertices, {g.n_shapes} shapes | {t_batch:.2f} s | {t_loop:.2f} s "
+          f"(Python loop over vertices, extrapolated from 500) | {t_loop / t_batch:.1f}x |")
+    print(f"| deformation transfer factorisation | {t_op:.2f} s once | {t_op * g.n_shapes:.2f} s (once per shape) | "
+          f"{g.n_shapes:.0f}x |")
 
     def verdict(r):
         return f"{'met' if r < 0.5 else 'NOT met'} ({r:.2f})"
 
-    print("\n### goals (refined error < 0.5 x naive, all shapes; whole run < 30 s)\n")
+    print("\n### goals of the earlier issue (refined error < 0.5 x naive, all shapes; whole run < 30 s)\n")
     rg, rn = real["refined, rough guesses (requested shapes at 1)"][0], real["refined, no weight guesses"][0]
     print(f"- realistic set-up, rough guesses: {verdict(rg)}; no guesses: {verdict(rn)}")
     if old is not None:

@@ -1,26 +1,43 @@
-"""Skinning-weight benchmark: bone heat and BBW against naive baselines run in the same process.
+"""Skinning-weight benchmark: bone heat and BBW against their peers and baselines, run in the same process.
 
 Usage::
 
     .venv/bin/python bench/skinning.py [--quick] [--data DIR] [--skip-armadillo-bbw] [--armadillo-igl]
+                                       [--blender auto|PYTHON|none] [--converged]
 
 For each rig it prints vertices, bones, the time of ``heat`` (and of the naive
-heat baseline: one ``scipy.sparse.linalg.spsolve`` per bone, no factor
-reuse), the time of ``bbw`` with its tetrahedralisation separately, and
-libigl's ``igl.bbw`` called as-is on the same tet mesh and boundary
+heat baseline: the same system, one ``scipy.sparse.linalg.spsolve`` per bone,
+no factor reuse), the time of ``bbw`` with its tetrahedralisation separately,
+and libigl's ``igl.bbw`` called as-is on the same tet mesh and boundary
 conditions: its time, our speed-up, the largest weight difference and both
-partition-of-unity errors. The last output is a markdown table for the README.
+partition-of-unity errors.
 
-``--quick`` runs the hand and the arm only. BBW on the full armadillo (60k
+Blender's bone heat ("With Automatic Weights", Blender 5.0.1's ``bpy``) is the
+peer for bone heat. ``bpy`` pins its own numpy, so it lives in its own venv,
+outside the repository, created at run time (``--blender auto``: in the
+system temp folder, ``pip install bpy==5.0.1``, about 400 MB, reused by later
+runs) or given as an interpreter (``--blender /path/to/python``), and runs as
+a subprocess on the same mesh and bones. For each rig the benchmark prints
+Blender's time, the dominant-bone agreement, the share of vertices whose
+weights differ from Blender's (rows scaled to 1, as Blender's armature
+modifier does) by more than 0.1, the median largest weight per vertex (ours
+and Blender's) and the bones that dominate no vertex (ours and Blender's).
+
+``--quick`` runs the hand and the arm only, ``--rigs armadillo,arm`` the rigs named. BBW on the full armadillo (60k
 tet vertices, about 3 minutes) can be skipped with ``--skip-armadillo-bbw``.
 libigl's bbw runs on it only with ``--armadillo-igl``: it took 1470 s here
-(our solver 208 s in the same run).
+(our solver 208 s in the same run). ``--converged`` also solves every rig's
+BBW to full convergence (``xtol=0``, ``tol=1e-9``) and prints our default's
+largest weight difference to it.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,7 +51,7 @@ sys.path.insert(0, str(ROOT / "src"))
 from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
 from rigkit.skinning.bbw import bbw_solve, tetrahedralize_with_bones  # noqa: E402
-from rigkit.skinning.heat import heat_weights, visible_nearest_bones  # noqa: E402
+from rigkit.skinning.heat import AREA_FACTOR, heat_sources, heat_weights  # noqa: E402
 from rigkit.skinning.result import normalize_rows  # noqa: E402
 
 RIGS = [
@@ -47,19 +64,119 @@ RIGS = [
 
 
 def naive_heat(mesh, sk):
-    """Bone heat with the same visibility and matrix, but one spsolve per bone."""
+    """Bone heat with the same sources and matrix (no weight limit), but one spsolve per bone.
+
+    For closed meshes with every bone inside and no bone-less island (the shared rigs).
+    """
     t0 = time.perf_counter()
     V, F = mesh.V, mesh.F
     A, B = sk.C[sk.BE[:, 0]], sk.C[sk.BE[:, 1]]
-    attach, dist, _ = visible_nearest_bones(mesh, A, B)
+    attach, dist, _ = heat_sources(mesh, A, B)
     L = cotmatrix(V, F)
-    m = massmatrix(V, F).diagonal()
-    MH = m / np.maximum(dist, 1e-6 * mesh.bbox_diagonal) ** 2
+    k = attach.sum(axis=1)
+    MH = AREA_FACTOR * massmatrix(V, F, kind="voronoi").diagonal() * k / np.maximum(dist, 1e-6 * mesh.bbox_diagonal) ** 2
     Amat = (-L + sp.diags(MH)).tocsc()
-    P = attach / attach.sum(axis=1, keepdims=True)
+    P = attach / np.maximum(k, 1)[:, None]
     W = np.column_stack([spla.spsolve(Amat, MH * P[:, j]) for j in range(sk.n_bones)])
     W, _ = normalize_rows(W, np.argmax(P, 1))
     return W, time.perf_counter() - t0
+
+
+#: Run by Blender's Python: build the mesh and the armature, parent "With Automatic Weights", save the weights.
+BLENDER_SCRIPT = r"""
+import sys, time
+import numpy as np
+import bpy
+
+d = np.load(sys.argv[1])
+V, F, C, BE, par = d["V"], d["F"], d["C"], d["BE"], d["parent"]
+bpy.ops.wm.read_factory_settings(use_empty=True)
+sc = bpy.context.scene
+me = bpy.data.meshes.new("m")
+me.from_pydata(V.tolist(), [], F.tolist())
+me.update()
+ob = bpy.data.objects.new("m", me)
+sc.collection.objects.link(ob)
+arm = bpy.data.armatures.new("a")
+ao = bpy.data.objects.new("a", arm)
+sc.collection.objects.link(ao)
+bpy.context.view_layer.objects.active = ao
+bpy.ops.object.mode_set(mode="EDIT")
+ebs = []
+for j, (a, b) in enumerate(BE):
+    eb = arm.edit_bones.new("b%d" % j)
+    eb.head, eb.tail = C[a].tolist(), C[b].tolist()
+    ebs.append(eb)
+for j, p in enumerate(par):
+    if p >= 0:
+        ebs[j].parent, ebs[j].use_connect = ebs[p], False
+bpy.ops.object.mode_set(mode="OBJECT")
+for o in sc.objects:
+    o.select_set(False)
+ob.select_set(True)
+ao.select_set(True)
+bpy.context.view_layer.objects.active = ao
+t0 = time.perf_counter()
+bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+t = time.perf_counter() - t0
+col = {g.index: int(g.name[1:]) for g in ob.vertex_groups}
+W = np.zeros((len(V), len(BE)))
+for v in me.vertices:
+    for g in v.groups:
+        W[v.index, col[g.group]] = g.weight
+np.savez(sys.argv[2], W=W, time=t)
+"""
+
+
+def blender_python(choice: str):
+    """The interpreter with ``bpy``: given, or a venv created (once) outside the repository; None if unavailable."""
+    if choice == "none":
+        return None
+    if choice != "auto":
+        return choice
+    venv = Path(tempfile.gettempdir()) / "rigkit-bench-bpy"
+    py = venv / "bin" / "python"
+    if not py.exists() or subprocess.run([str(py), "-c", "import bpy"], capture_output=True).returncode != 0:
+        print(f"creating {venv} with bpy 5.0.1 (about 400 MB, once) ...", flush=True)
+        base = getattr(sys, "_base_executable", sys.executable)
+        ok = subprocess.run([base, "-m", "venv", str(venv)]).returncode == 0 and subprocess.run(
+            [str(py), "-m", "pip", "install", "-q", "bpy==5.0.1"]).returncode == 0
+        if not ok:
+            print("bpy could not be installed here: no Blender comparison", flush=True)
+            return None
+    return str(py)
+
+
+def blender_heat(py, mesh, sk):
+    """Blender's bone heat weights (rows as Blender stores them) and its time, or None."""
+    with tempfile.TemporaryDirectory(prefix="rigkit-bench-") as tmp:
+        src, out, script = Path(tmp, "in.npz"), Path(tmp, "out.npz"), Path(tmp, "heat.py")
+        script.write_text(BLENDER_SCRIPT)
+        t = sk.tree
+        np.savez(src, V=mesh.V, F=mesh.F, C=sk.C, BE=t.BE, parent=t.P)
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+        r = subprocess.run([py, str(script), str(src), str(out)], capture_output=True, text=True, env=env)
+        if r.returncode != 0 or not out.exists():
+            print("Blender failed:", r.stderr[-400:], flush=True)
+            return None
+        d = np.load(out)
+        return d["W"], float(d["time"])
+
+
+def compare_heat(W, Wb):
+    """Agreement numbers between our weights and Blender's (its rows scaled to 1, as its armature modifier does)."""
+    s = Wb.sum(1, keepdims=True)
+    Wb = Wb / np.where(s > 0, s, 1.0)
+    nodom = lambda X: sorted(set(range(X.shape[1])) - set(X.argmax(1).tolist()))  # noqa: E731
+    return {
+        "agree": float((W.argmax(1) == Wb.argmax(1)).mean()),
+        "far": float((np.abs(W - Wb).max(1) > 0.1).mean()),
+        "med": float(np.median(W.max(1))),
+        "med_blender": float(np.median(Wb.max(1))),
+        "nodom": nodom(W),
+        "nodom_blender": nodom(Wb),
+        "no_weight_blender": int((s[:, 0] <= 0).sum()),
+    }
 
 
 def fmt(x, spec=".2f"):
@@ -73,10 +190,18 @@ def main(argv=None):
     ap.add_argument("--skip-armadillo-bbw", action="store_true", help="skip BBW on the full armadillo (about 3 minutes)")
     ap.add_argument("--armadillo-igl", action="store_true", help="also run libigl's bbw on the full armadillo (about 25 minutes)")
     ap.add_argument("--no-igl", action="store_true", help="skip libigl's bbw (the slow baseline)")
+    ap.add_argument("--blender", default="auto", metavar="auto|PYTHON|none",
+                    help="Blender's bone heat as the peer: a venv made at run time (auto), a Python with bpy, or none")
+    ap.add_argument("--converged", action="store_true", help="also solve BBW to full convergence and compare")
+    ap.add_argument("--rigs", metavar="NAME,...", help=f"only these rigs (of {', '.join(r[0] for r in RIGS)})")
     args = ap.parse_args(argv)
     import igl
 
+    bpy_python = blender_python(args.blender)
+
     rigs = RIGS[:2] if args.quick else RIGS
+    if args.rigs:
+        rigs = [r for r in RIGS if r[0] in args.rigs.split(",")]
     rows = []
     for name, mf, sf, ref in rigs:
         mesh, sk = read_mesh(args.data / mf), read_tgf(args.data / sf)
@@ -87,13 +212,24 @@ def main(argv=None):
         rh = heat_weights(mesh, sk)
         row["heat"] = time.perf_counter() - t0
         Wn, row["heat_naive"] = naive_heat(mesh, sk)
-        row["heat_diff"] = float(np.abs(Wn - rh.W).max())
         row["heat_pu"] = rh.max_partition_error
         row["unreached"] = rh.unreached_vertices
+        row["heat_diff"] = float(np.abs(Wn - heat_weights(mesh, sk, weight_limit=False).W).max())
         if ref:
             R = read_dmat(args.data / ref)
             row["heat_agree"] = float((np.argmax(R, 1) == np.argmax(rh.W, 1)).mean())
+            row["heat_far_ref"] = float((np.abs(rh.W - R).max(1) > 0.1).mean())
         print(f"[{name}] heat {row['heat']:.3f}s (naive {row['heat_naive']:.3f}s)", flush=True)
+        if bpy_python:
+            bl = blender_heat(bpy_python, mesh, sk)
+            if bl is not None:
+                row["blender"] = bl[1]
+                row.update({f"bl_{k}": v for k, v in compare_heat(rh.W, bl[0]).items()})
+                if ref:
+                    Wb = bl[0] / np.maximum(bl[0].sum(1, keepdims=True), 1e-300)
+                    row["bl_far_ref"] = float((np.abs(Wb - R).max(1) > 0.1).mean())
+                    row["bl_agree_ref"] = float((np.argmax(R, 1) == np.argmax(Wb, 1)).mean())
+                print(f"[{name}] blender heat {bl[1]:.3f}s", flush=True)
         # -------------------------------------------------------------- bbw
         if name == "armadillo" and args.skip_armadillo_bbw:
             rows.append(row)
@@ -110,6 +246,12 @@ def main(argv=None):
         row["bbw_pu"] = float(np.abs(Ws.sum(1) - 1).max())
         row["bbw_pu_raw"] = float(np.abs(W[:n].sum(1) - 1).max())
         row["iters"] = int(np.sum(stats["iterations"]))
+        row["bbw_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(Ws, 1).tolist()))
+        if args.converged:
+            t0 = time.perf_counter()
+            Wc, _ = bbw_solve(TV, TT, b, bc, xtol=0.0, tol=1e-9)
+            row["converged_s"] = time.perf_counter() - t0
+            row["diff_converged"] = float(np.abs(W - Wc).max())
         if ref:
             row["bbw_agree"] = float((np.argmax(R, 1) == np.argmax(Ws, 1)).mean())
         print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s", flush=True)
@@ -128,11 +270,11 @@ def main(argv=None):
         rows.append(row)
 
     print()
-    print("| rig | vertices | bones | heat s | naive heat s | heat speed-up | tet s (tet verts) | bbw solve s | igl.bbw s | bbw speed-up | max abs(W - W_igl) | surface PU error ours / igl |")
+    print("| rig | vertices | bones | heat s | naive heat s | heat speed-up | tet s (tet verts) | bbw solve s | igl.bbw s | bbw speed-up | max abs(W - W_igl) | surface PU error: ours as solved / ours returned / igl as returned |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         tet = f"{r['tet']:.2f} ({r['tet_n']})" if "tet" in r else "—"
-        pu = f"{r['bbw_pu']:.0e} / {r['igl_pu']:.0e}" if "igl_pu" in r else (f"{r['bbw_pu']:.0e} / —" if "bbw_pu" in r else "—")
+        pu = (f"{r['bbw_pu_raw']:.0e} / {r['bbw_pu']:.0e} / " + (f"{r['igl_pu']:.0e}" if "igl_pu" in r else "—")) if "bbw_pu" in r else "—"
         print(
             f"| {r['rig']} | {r['n']} | {r['b']} | {r['heat']:.3f} | {r['heat_naive']:.3f} | "
             f"{r['heat_naive'] / r['heat']:.1f}x | {tet} | {fmt(r.get('bbw_solve'))} | {fmt(r.get('igl'))} | "
@@ -154,7 +296,25 @@ def main(argv=None):
         extra.append(f"heat unreached vertices {r['unreached']}, heat vs naive max diff {r['heat_diff']:.1e}")
         if "iters" in r:
             extra.append(f"active-set steps (all bones) {r['iters']}")
+            extra.append(f"bbw bones dominating nowhere: {', '.join(map(str, r['bbw_nodom'])) or 'none'}")
+        if "diff_converged" in r:
+            extra.append(f"max diff to the fully converged solve {r['diff_converged']:.1e} (that solve {r['converged_s']:.1f} s)")
+        if "heat_far_ref" in r:
+            extra.append(f"heat vertices > 0.1 from the shipped weights {100 * r['heat_far_ref']:.1f} %")
+        if "bl_far_ref" in r:
+            extra.append(f"Blender: {100 * r['bl_agree_ref']:.1f} % same dominant bone as the shipped weights, "
+                         f"{100 * r['bl_far_ref']:.1f} % vertices > 0.1 from them")
         print(f"- {r['rig']}: " + "; ".join(extra))
+    if any("blender" in r for r in rows):
+        print()
+        print("| rig | heat s | Blender heat s | same dominant bone | vertices > 0.1 from Blender | median largest weight ours / Blender | bones dominating nowhere ours / Blender |")
+        print("|---|---|---|---|---|---|---|")
+        for r in rows:
+            if "blender" not in r:
+                continue
+            nd = lambda x: ", ".join(map(str, x)) or "none"  # noqa: E731
+            print(f"| {r['rig']} | {r['heat']:.3f} | {r['blender']:.3f} | {100 * r['bl_agree']:.1f} % | {100 * r['bl_far']:.1f} % | "
+                  f"{r['bl_med']:.3f} / {r['bl_med_blender']:.3f} | {nd(r['bl_nodom'])} / {nd(r['bl_nodom_blender'])} |")
     return 0
 
 

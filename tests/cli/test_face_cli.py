@@ -65,9 +65,10 @@ def test_face_command_writes_the_rig(face_dirs, tmp_path):
     stats = json.loads((tmp_path / "stats.json").read_text())
     assert stats["n_blendshapes"] == len(names) and stats["n_combos"] == 1
     assert len(stats["fit_residual_rms"]) == stats["iterations_run"] + 1 <= 3
+    assert set(stats["refinement"]) >= {"refined", "beta", "heldout_fit_vs_transfer", "rounds"}
     assert stats["fit_residual_rms"][-1] < stats["fit_residual_rms"][0]
     assert stats["params"]["beta"] == 0.05
-    assert {"transfer", "align+weights", "refine gradients", "positions"} <= set(stats["times_s"])  # the library's
+    assert {"transfer", "align+weights", "refine"} <= set(stats["times_s"])  # the library's
     assert len(stats["scan_residual_rms"]) == 8
     assert (out / "debug" / "iter1" / "jawOpen.obj").is_file()
     glb = read_glb(out / "rig.glb")
@@ -137,3 +138,36 @@ def test_help_shows_example_and_formats(capsys):
         main(["face", "--help"])
     text = capsys.readouterr().out
     assert "example:" in text and "rigkit face --generic" in text and "weights-init" in text
+
+
+@pytest.mark.parametrize("combo", ["../../x", "/tmp/abs", "neutral", "Rig", "sub/dir", ".hidden", "jawopen", ""])
+def test_combo_names_must_be_plain_distinct_output_names(face_dirs, tmp_path, capsys, combo):
+    d = face_dirs
+    out = tmp_path / "out"
+    (tmp_path / "c.json").write_text(json.dumps({combo: ["smile_L", "smile_R"]}))
+    _expect_error(capsys, _args(d, out, "--combos", str(tmp_path / "c.json")), "c.json", repr(combo))
+    assert not out.exists()  # refused before anything was written
+    assert not (tmp_path / "x.obj").exists() and not (tmp_path.parent / "x.obj").exists()
+
+
+def test_option_errors_name_their_file_and_write_nothing(face_dirs, tmp_path, capsys):
+    d = face_dirs
+    out = tmp_path / "out"
+    (tmp_path / "w.json").write_text(json.dumps([{"s00": {"jawOpen": 1}}]))  # a list, not an object
+    _expect_error(capsys, _args(d, out, "--weights-init", str(tmp_path / "w.json")), "w.json", "JSON object")
+    (tmp_path / "w.json").write_text(json.dumps({"s00": {"nope": 1}}))
+    _expect_error(capsys, _args(d, out, "--weights-init", str(tmp_path / "w.json")), "w.json", "'nope'")
+    (tmp_path / "k.json").write_text(json.dumps(["nope"]))
+    _expect_error(capsys, _args(d, out, "--keep", str(tmp_path / "k.json")), "k.json", "'nope'")
+    (tmp_path / "c.json").write_text(json.dumps({"both": ["smile_L", "nope"]}))
+    _expect_error(capsys, _args(d, out, "--combos", str(tmp_path / "c.json")), "c.json", "'nope'")
+    for bad in ("kappa = inf", "beta = nan", "cv_folds = 1", "theta = 1e300"):
+        (tmp_path / "s.toml").write_text(bad + "\n")
+        _expect_error(capsys, _args(d, out, "--settings", str(tmp_path / "s.toml")), "s.toml", bad.split()[0])
+    assert not out.exists()
+
+
+def test_a_generic_shape_named_like_another_output_is_refused(face_dirs, tmp_path, capsys):
+    d = face_dirs
+    (d["generic"] / "smile_L.obj").rename(d["generic"] / "Weights.obj")
+    _expect_error(capsys, _args(d, tmp_path / "out"), "generic", "'Weights'", "reserved")

@@ -92,3 +92,92 @@ def test_workers_below_one_is_refused(tmp_path):
                            "--workers", "0")
     assert code == 2 and "--workers must be at least 1" in err
     assert not (tmp_path / "o.glb").exists()
+
+
+# ------------------------------------------------------------- what is posed is what is exported
+def _glb_accessor(gltf, blob, i):
+    """An accessor's data, read with pygltflib's document and numpy only (no rigkit reader)."""
+    acc = gltf.accessors[i]
+    view = gltf.bufferViews[acc.bufferView]
+    dtype = {5121: np.uint8, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}[acc.componentType]
+    width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}[acc.type]
+    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
+    return np.frombuffer(blob, dtype, acc.count * width, start).reshape(acc.count, width)
+
+
+def _quat_matrix(q):
+    x, y, z, w = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def reference_glb_lbs(path, quats):
+    """Pose a skinned GLB as a glTF player does: each joint node gets its bone's rotation, joint matrix =
+    global node transform x inverse bind matrix, vertices = sum over every JOINTS_n/WEIGHTS_n set."""
+    import pygltflib
+
+    gltf = pygltflib.GLTF2().load(str(path))
+    blob = gltf.binary_blob()
+    prim = gltf.meshes[0].primitives[0]
+    skin = gltf.skins[0]
+    V = _glb_accessor(gltf, blob, prim.attributes.POSITION).astype(np.float64)
+    ibm = _glb_accessor(gltf, blob, skin.inverseBindMatrices).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
+    bone_of = {node: j for j, node in enumerate(skin.joints)}
+    glob = {}
+
+    def walk(i, parent):
+        nd = gltf.nodes[i]
+        M = np.eye(4)
+        if nd.translation:
+            M[:3, 3] = nd.translation
+        if i in bone_of:
+            M[:3, :3] = _quat_matrix(np.asarray(quats[bone_of[i]], float))
+        glob[i] = parent @ M
+        for c in nd.children or []:
+            walk(c, glob[i])
+
+    for root in gltf.scenes[0].nodes:
+        walk(root, np.eye(4))
+    J = np.stack([glob[node] @ ibm[j] for j, node in enumerate(skin.joints)])
+    Vh = np.hstack([V, np.ones((len(V), 1))])
+    out = np.zeros_like(V)
+    k = 0
+    while hasattr(prim.attributes, f"JOINTS_{k}") and getattr(prim.attributes, f"JOINTS_{k}") is not None:
+        jo = _glb_accessor(gltf, blob, getattr(prim.attributes, f"JOINTS_{k}")).astype(np.int64)
+        we = _glb_accessor(gltf, blob, getattr(prim.attributes, f"WEIGHTS_{k}")).astype(np.float64)
+        for c in range(4):
+            out += we[:, c : c + 1] * np.einsum("nij,nj->ni", J[jo[:, c]], Vh)[:, :3]
+        k += 1
+    return out, k
+
+
+@pytest.mark.parametrize("k, sets", [(4, 1), (6, 2)])
+def test_posed_obj_is_the_glb_posed_by_a_reference_glb_skinning(tmp_path, gltf_validate, k, sets):
+    """--posed-out shows what a glTF player plays: the hand with its shipped pose, posed by rigkit's LBS and
+    by an independent LBS over the GLB's JOINTS_n/WEIGHTS_n and inverse bind matrices, agree to 1e-6 of the
+    diagonal; the DMAT written has at most K influences per vertex."""
+    out, posed, wout = tmp_path / "h.glb", tmp_path / "posed.obj", tmp_path / "w.dmat"
+    code, _, err = run_cli("skin", DATA / "rigs/hand/hand.mesh", DATA / "rigs/hand/hand.tgf", "-o", out,
+                           "--skinning", "heat", "--pose", DATA / "rigs/hand/hand-pose.dmat", "--deformer", "lbs",
+                           "--posed-out", posed, "--weights-out", wout, "--max-influences", k, "--quiet")
+    assert code == 0, err
+    W = read_dmat(wout)
+    assert ((W > 0).sum(axis=1) <= k).all() and ((W > 0).sum(axis=1) == k).any()
+    np.testing.assert_allclose(W.sum(axis=1), 1.0, atol=1e-12)
+    quats = read_dmat(DATA / "rigs/hand/hand-pose.dmat").reshape(-1, order="F").reshape(-1, 4)
+    ref, n_sets = reference_glb_lbs(out, quats)
+    assert n_sets == sets
+    V = read_mesh(posed).V
+    diag = np.linalg.norm(V.max(0) - V.min(0))
+    assert np.abs(V - ref).max() < 1e-6 * diag
+    rest = read_mesh(DATA / "rigs/hand/hand.mesh").V
+    assert np.abs(V - rest).max() > 0.05 * diag  # the pose really moves the fingers
+    assert gltf_validate(out)["issues"]["numErrors"] == 0
+
+
+def test_max_influences_must_be_positive(tmp_path):
+    code, _, err = run_cli("skin", EXAMPLES / "creature.obj", EXAMPLES / "creature.tgf", "-o", tmp_path / "c.glb",
+                           "--max-influences", "0", "--quiet")
+    assert code == 2 and "--max-influences" in err and "Traceback" not in err
+    assert not (tmp_path / "c.glb").exists()

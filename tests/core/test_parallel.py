@@ -117,3 +117,69 @@ def _chatty(shared, k):
 
 def test_prints_in_a_worker_do_not_corrupt_the_results():
     assert process_map(_chatty, None, range(4), workers=2) == [0, 2, 4, 6]
+
+
+def _children(pid):
+    """Process ids whose parent is ``pid`` (from /proc)."""
+    from pathlib import Path
+
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    try:  # a zombie is dead too
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads /proc to find the workers")
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGKILL"])
+def test_killing_the_parent_ends_its_workers_at_once(tmp_path, signame):
+    """Before: the workers finished their item (here 60 s of sleep; tens of seconds of BBW) and then
+    printed a BrokenPipe traceback. Now they die with the parent, quietly."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    script = tmp_path / "run.py"
+    script.write_text(
+        "import sys\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        f"from test_parallel import {sleep_then_return.__name__}\n"
+        "from rigkit.core.parallel import process_map\n"
+        "print('started', flush=True)\n"
+        "process_map(sleep_then_return, 60, range(4), workers=2)\n"
+    )
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "started"
+    deadline = time.monotonic() + 20
+    while len(_children(p.pid)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    workers = _children(p.pid)
+    assert len(workers) == 2
+    time.sleep(1.0)  # the workers have their items and sleep
+    p.send_signal(getattr(signal, signame))
+    t = time.perf_counter()
+    _, err = p.communicate(timeout=30)  # returns once every holder of the stderr pipe (the workers) is gone
+    assert time.perf_counter() - t < 5
+    deadline = time.monotonic() + 5
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_alive(w) for w in workers)
+    assert "Traceback" not in err

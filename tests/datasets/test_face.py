@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from rigkit.core.errors import InputError
-from rigkit.datasets.face import expression_units, make_synthetic_actor, make_toy_generic, unit_regions, write_toy_face
-from rigkit.face.files import read_generic_dir, read_scans, read_target
+from rigkit.datasets.face import (decimate_model, expression_units, make_synthetic_actor, make_toy_generic,
+                                  make_varied_actor, unit_regions, write_toy_face)
+from rigkit.face.files import load_ict, read_generic_dir, read_scans, read_target
 from rigkit.face.pipeline import default_anchors
 from rigkit.face.transfer import deformation_transfer
 
@@ -87,3 +88,38 @@ def test_write_toy_face_round_trips_through_the_face_readers(tmp_path):
     assert names == [f"scan{j:02d}" for j in range(8)]
     assert np.allclose(scans, a.scans, atol=1e-5) and np.allclose(target.V, a.neutral, atol=1e-5)
     assert len(target.polygons) == len(a.generic.polygons)  # written as quads
+
+
+def test_varied_actors_blind_and_session(toy):
+    a = make_varied_actor(toy, seed=1, setup="blind", noise=0.0, n_scans=10, n_holdout=5)
+    n_active = (a.weights > 0).sum(1)
+    assert n_active.min() >= 2 and n_active.max() <= 5 and a.requested is None
+    assert a.weights[a.weights > 0].min() >= 0.3 and a.weights.max() <= 1.0
+    assert a.holdout_scans.shape[0] == 5
+    # the true shapes are not the transferred ones scaled: per-shape scale, gain and offsets off the direction
+    T, _ = deformation_transfer(toy.rig.neutral, toy.rig.deltas, a.neutral, toy.rig.F,
+                                fixed=default_anchors(toy.rig))
+    for i in range(toy.rig.n_shapes):
+        c = np.sum(a.true_deltas[i] * T[i]) / np.sum(T[i] * T[i])
+        assert np.linalg.norm(a.true_deltas[i] - c * T[i]) > 0.05 * np.linalg.norm(a.true_deltas[i])
+    s = make_varied_actor(toy, seed=1, setup="session", noise=0.01, n_scans=10, n_holdout=5)
+    req = s.requested > 0
+    assert req.sum(1).min() >= 1 and req.sum(1).max() <= 2 and (s.weights[req] >= 0.6).all()
+    extra = (s.weights > 0) & ~req
+    assert extra.sum(1).max() <= 1 and (s.weights[extra] <= 0.25).all()
+    # absolute noise: scans minus the exact poses have the requested standard deviation
+    poses = np.einsum("bij,bnj->bni", s.rotations, s.neutral + np.tensordot(s.weights, s.true_deltas, axes=(1, 0)))
+    assert abs(np.std(s.scans - poses - s.translations[:, None]) - 0.01) < 1e-3
+    with pytest.raises(InputError):
+        make_varied_actor(toy, setup="nope")
+
+
+def test_decimated_ict_keeps_the_samples_of_every_shape(data_dir):
+    m = load_ict(data_dir / "faces" / "ict" / "ict_skin_blendshapes.npz")
+    d = decimate_model(m, 2000)
+    g = d.rig
+    assert len(g.F) <= 2000 and g.n_shapes == m.rig.n_shapes and len(d.rigid) > 10
+    # every kept vertex is an original vertex with its own offsets
+    idx = np.array([int(np.argmin(np.sum((m.rig.neutral - v) ** 2, axis=1))) for v in g.neutral[:50]])
+    assert np.allclose(m.rig.neutral[idx], g.neutral[:50]) and np.allclose(m.rig.deltas[:, idx], g.deltas[:, :50])
+    assert set(map(tuple, g.neutral[d.rigid].round(6))) <= set(map(tuple, m.rig.neutral[m.rigid].round(6)))

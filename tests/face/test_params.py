@@ -14,7 +14,7 @@ from rigkit.io.settings import load_params
 
 
 @pytest.mark.parametrize("key, value", [
-    ("iterations", -1), ("beta", 0.0), ("beta_final", 0.0), ("kappa", 0.0), ("theta", -0.1),
+    ("iterations", -1), ("beta", 0.0), ("beta_min", 0.0), ("cv_folds", 1), ("beta_untested", 0.0), ("kappa", float("inf")), ("kappa", 0.0), ("theta", -0.1),
     ("sparseness", -1.0), ("closeness", -1.0), ("closeness_final", -1.0), ("tolerance", -1e-3),
     ("rigid_threshold", -0.1), ("split_width", -0.1), ("chunk", 0), ("weight_solver", "cvxopt"),
     ("iterations", 2.5), ("refit_weights", 1),
@@ -30,7 +30,7 @@ def test_frozen_replace_and_to_dict_round_trip():
     with pytest.raises(dataclasses.FrozenInstanceError):
         p.iterations = 5
     q = p.replace(iterations=1, beta=None)  # None: not given
-    assert q.iterations == 1 and q.beta == p.beta and p.iterations == 3
+    assert q.iterations == 1 and q.beta == p.beta and p.iterations == 2
     assert FaceParams.from_dict(q.to_dict()) == q
     # the lsq_linear solver has no sparseness term: the combination is refused up front, naming the solver
     assert FaceParams(weight_solver="lsq_linear", sparseness=0.0).weight_solver == "lsq_linear"
@@ -57,8 +57,8 @@ def test_progress_gets_every_stage_and_iteration_and_times_match(toy):
     assert seen[0] == "transfer" and seen[1] == "align+weights" and seen[-1] == "combos"
     assert [m for m in seen if re.fullmatch(r"refine \d+/\d+", m)] == [
         f"refine {i}/2" for i in range(1, res.iterations_run + 1)]
-    assert seen.count("refine gradients") == res.iterations_run
-    assert list(res.times) == ["transfer", "align+weights", "refine gradients", "positions", "combos"]
+    assert seen.count("refine") == res.iterations_run + 1
+    assert list(res.times) == ["transfer", "align+weights", "refine", "combos"]
     assert all(t >= 0 for t in res.times.values())
     # the same run without a callback gives the same rig
     res2 = build_face_rig(a.generic, a.neutral, a.scans, FaceParams(iterations=2, tolerance=0.0))

@@ -142,6 +142,39 @@ def test_top4_of_many_bones_renormalised(tmp_path, gltf_validate):
     np.testing.assert_array_equal(g.bone_parents, np.arange(-1, 8))
 
 
+@pytest.mark.parametrize("k, sets", [(1, 1), (6, 2), (9, 3)])
+def test_more_than_four_influences_go_to_further_joint_sets(tmp_path, gltf_validate, k, sets):
+    """K influences: ceil(K / 4) JOINTS_n/WEIGHTS_n sets, the K largest weights kept and renormalised over all sets."""
+    mesh = _tube()
+    C = np.stack([np.linspace(0, 3, 10), np.zeros(10), np.zeros(10)], 1)
+    skel = Skeleton(C, np.stack([np.arange(9), np.arange(1, 10)], 1))
+    W = np.random.default_rng(5).random((mesh.n_vertices, 9)) + 0.01
+    W /= W.sum(1, keepdims=True)
+    out = tmp_path / f"k{k}.glb"
+    write_glb(out, mesh, skeleton=skel, W=W, max_influences=k)
+    _assert_clean(gltf_validate(out))
+    doc = json.loads(out.read_bytes()[20 : 20 + struct.unpack("<I", out.read_bytes()[12:16])[0]])
+    attrs = doc["meshes"][0]["primitives"][0]["attributes"]
+    assert sorted(a for a in attrs if a.startswith("JOINTS_")) == [f"JOINTS_{i}" for i in range(sets)]
+    assert sorted(a for a in attrs if a.startswith("WEIGHTS_")) == [f"WEIGHTS_{i}" for i in range(sets)]
+    g = read_glb(out)
+    order = np.argsort(-W, axis=1)
+    rows = np.arange(len(W))[:, None]
+    expect = np.zeros_like(W)
+    expect[rows, order[:, :k]] = W[rows, order[:, :k]]
+    expect /= expect.sum(1, keepdims=True)
+    np.testing.assert_allclose(g.W, expect, atol=1e-6)
+    assert ((g.W > 0).sum(axis=1) == k).all()
+
+
+def test_max_influences_below_one_is_an_input_error(tmp_path):
+    mesh = _tube()
+    skel = Skeleton([[0.0, 0, 0], [3.0, 0, 0]], [[0, 1]])
+    with pytest.raises(InputError, match="max_influences"):
+        write_glb(tmp_path / "x.glb", mesh, skeleton=skel, W=np.ones((mesh.n_vertices, 1)), max_influences=0)
+    assert not (tmp_path / "x.glb").exists()
+
+
 def test_zero_weight_vertices_bind_to_nearest_bone(tmp_path, gltf_validate):
     mesh = _tube()
     C = np.array([[0.0, 0, 0], [1.5, 0, 0], [3.0, 0, 0]])

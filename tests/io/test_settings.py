@@ -88,7 +88,7 @@ def test_bad_files(tmp_path):
     arr.write_text("[1, 2]")
     with pytest.raises(InputError, match="table"):
         load_settings(arr, Params)
-    empty = tmp_path / "e.toml"
+    empty = tmp_path / "e.json"  # an empty TOML file is a valid document (the defaults): tests/io/test_hardening.py
     empty.write_text("")
     with pytest.raises(InputError, match="empty"):
         load_settings(empty, Params)

@@ -8,7 +8,7 @@ import trimesh
 
 from rigkit.core import InputError, Mesh, Skeleton
 from rigkit.skinning import compute_weights, heat_weights
-from rigkit.skinning.heat import visible_nearest_bones
+from rigkit.skinning.heat import heat_sources
 
 
 def two_bone_cylinder(rings: int = 20, sides: int = 24, half_length: float = 1.0, radius: float = 0.25):
@@ -64,7 +64,7 @@ def test_heat_is_symmetric_about_the_joint():
     assert np.abs(W.sum(1) - 1).max() < 1e-12
 
 
-def test_vertices_that_see_no_bone_fall_back_and_are_counted():
+def test_a_bone_less_island_is_bound_rigidly_to_its_nearest_bone_and_counted():
     a = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
     b = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
     # Turn B by an arbitrary rotation so no segment passes exactly through an
@@ -73,17 +73,21 @@ def test_vertices_that_see_no_bone_fall_back_and_are_counted():
     V = np.vstack([a.vertices, b.vertices @ R.T + [3.0, 0.01, 0.02]])
     F = np.vstack([a.faces, b.faces + len(a.vertices)])
     mesh = Mesh(V, F)
+    na = len(a.vertices)
     # Two bones inside sphere A only: sphere B's vertices see neither (the
     # segments leave A through its surface).
     sk = Skeleton([[-0.5, 0, 0], [0, 0, 0], [0.5, 0, 0]], [[0, 1], [1, 2]])
-    _, _, unreached = visible_nearest_bones(mesh, sk.C[sk.BE[:, 0]], sk.C[sk.BE[:, 1]])
-    assert unreached[: len(a.vertices)].sum() == 0
-    assert unreached[len(a.vertices) :].all()
+    attach, _, nearest = heat_sources(mesh, sk.C[sk.BE[:, 0]], sk.C[sk.BE[:, 1]])
+    assert attach[na:].sum() == 0 and attach[:na].any(axis=1).mean() > 0.9
     r = heat_weights(mesh, sk)
-    assert r.unreached_vertices == len(b.vertices)
-    assert any("see no bone" in w for w in r.warnings)
-    # Fallback: nearest bone regardless of visibility -> bone 1 (x in [0, 0.5]).
-    assert (np.argmax(r.W[len(a.vertices) :], 1) == 1).all()
+    assert (r.rigid_islands, r.island_vertices) == (1, len(b.vertices))
+    assert any("bound rigidly" in w for w in r.warnings)
+    d = r.to_dict()
+    assert (d["rigid_islands"], d["island_vertices"]) == (1, len(b.vertices))
+    # Rigid: every vertex of B is weighted 1 on bone 1 (x in [0, 0.5], nearer to B).
+    np.testing.assert_array_equal(r.W[na:], np.tile([0.0, 1.0], (len(b.vertices), 1)))
+    # Sphere A is weighted by heat: both bones present, smoothly.
+    assert 0.2 < r.W[:na, 0].mean() < 0.8
     assert np.abs(r.W.sum(1) - 1).max() < 1e-12 and r.W.min() >= 0 and r.W.max() <= 1
 
 

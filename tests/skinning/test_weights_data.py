@@ -71,22 +71,23 @@ def test_heat_partition_of_unity_and_bounds(data_dir, name):
     assert 0 <= r.unreached_vertices < mesh.n_vertices
 
 
-@pytest.mark.parametrize("name", ["hand", "arm", "armadillo", "cheburashka"])
+@pytest.mark.parametrize("name", list(RIGS))
 def test_heat_every_bone_dominates_somewhere(data_dir, name):
+    """Every bone inside the mesh is the strongest influence on some vertices.
+
+    The elephant is the hard case: its spine, clavicles and short forearm
+    segments lie deep in the body, and with the nearest-*visible*-bone rule
+    and the paper's area scaling 8 of its 24 bones dominated nowhere.
+    """
     _, _, r = heat(data_dir, name)
     assert nondominant(r.W) == []
 
 
-def test_heat_elephant_spine_is_not_dominant_anywhere(data_dir):
-    """A property of bone heat, recorded so a change shows: few vertices have
-    the elephant's spine, clavicle or short forearm bones as their nearest
-    bone, and those lie 6-8 edge lengths away, so the heat source c/d^2 at
-    them is weak against diffusion and those bones never win (measured: 8 of
-    24 bones, all with weights below 0.3)."""
+def test_heat_elephant_is_as_sharp_as_blender(data_dir):
+    """Blender 5.0.1's median largest weight per vertex on the elephant is 0.969
+    (bench/skinning.py); the diffuse solution had 0.63."""
     _, _, r = heat(data_dir, "elephant")
-    nd = nondominant(r.W)
-    assert set(nd) == {0, 1, 2, 3, 6, 8, 10, 12}
-    assert r.W[:, nd].max() < 0.3
+    assert np.median(r.W.max(axis=1)) > 0.9
 
 
 def test_heat_elephant_warns_about_outside_joints(data_dir):
@@ -98,7 +99,7 @@ def test_heat_arm_agrees_with_shipped_weights(data_dir):
     mesh, sk, r = heat(data_dir, "arm")
     ref = read_dmat(data_dir / "rigs/arm/arm-weights.dmat")
     agree = (np.argmax(r.W, 1) == np.argmax(ref, 1)).mean()
-    assert agree >= 0.97, agree  # Blender's bone heat: 98.7 %; ours measured 98.0 %
+    assert agree >= 0.98, agree  # Blender's bone heat: 98.7 %
 
 
 def test_heat_armadillo_ignores_point_handles(data_dir):

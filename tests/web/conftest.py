@@ -52,6 +52,8 @@ class LiveServer:
         if json_body is not None:
             data = json.dumps(json_body).encode()
             h.setdefault("Content-Type", "application/json")
+        elif data is not None:
+            h.setdefault("Content-Type", "application/octet-stream")  # urllib's default is a form type (refused)
         if sid:
             h["X-Rigkit-Session"] = sid
         req = urllib.request.Request(self.url + path, data=data, method=method, headers=h)

@@ -30,6 +30,8 @@ const ctx = await chromium.launchPersistentContext(profile, {
 const page = ctx.pages()[0] ?? await ctx.newPage();
 page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') results.console.push(`${m.type()}: ${m.text()}`); });
 page.on('pageerror', (e) => results.console.push(`pageerror: ${e.message}`));
+results.dialogs = [];
+page.on('dialog', (d) => { results.dialogs.push(d.message()); d.accept(); }); // Clear asks first
 
 let shot = 0;
 async function step(name, fn) {
@@ -297,11 +299,18 @@ await step('save_load', async () => {
   await click('#clear');
   await waitOp(before);
   const cleared = await apiModel();
+  const beforeUndo = await mark();
+  await click('#undo'); // Clear is undoable
+  await waitOp(beforeUndo);
+  const unclear = await apiModel();
+  const beforeClear = await mark();
+  await click('#clear');
+  await waitOp(beforeClear);
   await page.setInputFiles('#load', file);
   await page.waitForFunction(() => /loaded|failed/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   const status = await H(() => document.getElementById('status').textContent);
   if (!status.startsWith('loaded')) throw new Error(status);
-  return { file, saved: m0, cleared, loaded: await apiModel() };
+  return { file, saved: m0, cleared, unclear, dialogs: results.dialogs.slice(), loaded: await apiModel() };
 });
 
 await step('import', async () => {
@@ -323,6 +332,31 @@ await step('view', async () => { // orbit with real mouse events, then show the 
 });
 
 results.timings = await H(() => window.rigkit.timings).catch(() => []);
+
+await step('restore', async () => { // the server forgets this browser (expiry, restart): the autosave brings the work back
+  const m0 = await apiModel();
+  await page.waitForFunction(() => {
+    const t = localStorage.getItem('rigkit-autosave');
+    return t && JSON.parse(t).operations.length > 0;
+  }, null, { timeout: 30000 });
+  await ctx.clearCookies();
+  await page.reload();
+  await page.waitForFunction(() => /restored|ready|failed|could not/.test(document.getElementById('status').textContent), null, { timeout: 60000 });
+  const status = await H(() => document.getElementById('status').textContent);
+  if (!status.includes('restored')) throw new Error(status);
+  return { status, before: m0, after: await apiModel() };
+});
+
+await step('expired_op', async () => { // an operation sent for a session the server freed: 409, restored, said so
+  const m0 = await apiModel();
+  await page.waitForTimeout(600); // the autosave after the restore
+  await ctx.addCookies([{ name: 'rigkit_session', value: 'freed-long-ago', url: URL_ }]);
+  await click('#undo');
+  await page.waitForFunction(() => /expired/.test(document.getElementById('status').textContent), null, { timeout: 60000 });
+  await page.waitForFunction(() => !document.body.classList.contains('busy'), null, { timeout: 60000 });
+  const status = await H(() => document.getElementById('status').textContent);
+  return { status, before: m0, after: await apiModel() };
+});
 save();
 await ctx.close();
 fs.rmSync(profile, { recursive: true, force: true });

@@ -182,6 +182,8 @@ def test_save_clear_load(session):
     results, _, _ = session
     rec = step(results, "save_load")
     assert rec["cleared"]["mesh"] is None
+    assert rec["dialogs"] and "Clear" in rec["dialogs"][0]  # Clear asked first ...
+    assert rec["unclear"]["mesh"] == rec["saved"]["mesh"]  # ... and Undo brought the model back
     assert rec["loaded"]["mesh"] == rec["saved"]["mesh"], rec
     assert rec["loaded"]["bones"] == rec["saved"]["bones"]
 
@@ -192,6 +194,22 @@ def test_import_glb(session):
     m = rec["model"]
     assert m["mesh"]["closed"] and m["bones"] >= 1, m
     step(results, "view")
+
+
+def test_autosave_restores_work_the_server_forgot(session):
+    """With the cookie gone (an expired session, a restarted server), reloading the page restores the autosave."""
+    results, _, _ = session
+    rec = step(results, "restore")
+    assert "restored" in rec["status"]
+    assert rec["after"]["mesh"] is not None and rec["after"]["mesh"] == rec["before"]["mesh"], rec
+
+
+def test_an_operation_for_an_expired_session_restores_and_says_so(session):
+    """Undo sent with a session id the server has freed: refused (409), the autosave replayed, the user told."""
+    results, _, _ = session
+    rec = step(results, "expired_op")
+    assert "expired" in rec["status"] and "restored" in rec["status"] and "not applied" in rec["status"], rec["status"]
+    assert rec["after"]["mesh"] == rec["before"]["mesh"] and rec["after"]["session"] != "freed-long-ago"
 
 
 def test_shipped_bundle_has_no_test_hooks(session):

@@ -83,7 +83,8 @@ def test_limits_status_codes_and_names_are_the_protocol():
     assert {name: float(value) for name, value, _ in table_after("## Limits")} == LIMITS
     assert {int(code): when for code, when in table_after("## Errors")} == STATUS_CODES
     names = {name: where for name, where, _ in table_after("## Sessions and cookies")}
-    assert names == {protocol.COOKIE: "cookie", protocol.HEADER: "request and answer header"}
+    assert names == {protocol.COOKIE: "cookie", protocol.HEADER: "request and answer header",
+                     protocol.EXPIRED_HEADER: "answer header"}
 
 
 def test_server_routes_are_the_endpoints(live_server):
@@ -134,11 +135,15 @@ def test_every_endpoint_and_operation_answers_as_documented(live_server):
     status, headers, raw = server.request("GET", "/api/health")
     assert status == 200 and set(json.loads(raw)) == {"ok", "sessions", "static"}
     assert protocol.HEADER not in headers and "Set-Cookie" not in headers
-    # a new session: the cookie and header name it
+    # a read without a session: an empty model, no session created
     status, headers, raw = server.request("GET", "/api/model")
+    assert status == 200 and protocol.HEADER not in headers and "Set-Cookie" not in headers
+    assert headers["Cache-Control"] == "no-store"
+    _check_state(json.loads(raw))
+    # a new session (the first change): the cookie and header name it
+    status, headers, raw = server.request("POST", "/api/op", json_body={"op": "clear"})
     sid = headers[protocol.HEADER]
     assert status == 200 and f"{protocol.COOKIE}={sid}" in headers["Set-Cookie"]
-    assert headers["Cache-Control"] == "no-store"
     _check_state(json.loads(raw))
     status, _, st = server.json("GET", "/api/status", sid=sid)
     assert status == 200 and set(st) == {"busy", "rev", "sessions"}
@@ -210,8 +215,10 @@ def test_every_endpoint_and_operation_answers_as_documented(live_server):
 def test_every_documented_limit_is_enforced(live_server):
     """Each size limit of the page is the one the server applies (one over it is refused)."""
     server = live_server(warm=False, max_sessions=1)
-    status, sid, _ = server.json("GET", "/api/model")
-    assert server.json("GET", "/api/model")[0] == 503  # max_sessions
+    status, sid, _ = server.json("POST", "/api/op", json_body={"op": "add_part", "stroke": _ellipse(400, 300, 150, 50)})
+    assert status == 200 and sid
+    assert server.json("POST", "/api/op", json_body={"op": "clear"})[0] == 503  # max_sessions: the one holds work
+    assert server.json("GET", "/api/model")[0] == 200  # reads need no session
     too_many = _ellipse(400, 300, 150, 50, n=LIMITS["max_stroke_points"] + 1)
     status, _, st = server.json("POST", "/api/op", json_body={"op": "add_part", "stroke": too_many}, sid=sid)
     assert status == 400 and re.search(r"3\.\.5000 points", st["error"])

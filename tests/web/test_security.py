@@ -33,8 +33,9 @@ def server(live_server):
 
 
 def new_session(server):
-    status, sid, st = server.json("GET", "/api/model")
-    assert status == 200 and sid and st["mesh"] is None
+    """A new session: created by the first state change (reads create none)."""
+    status, sid, st = server.json("POST", "/api/op", json_body={"op": "clear"})
+    assert status == 200 and sid and st["mesh"] is None, st
     return sid
 
 
@@ -162,15 +163,21 @@ def test_sessions_are_isolated(server):
     assert status == 200
     assert same_model(snapshot(server, a), sa)
     assert snapshot(server, b)["mesh"]["n_vertices"] != sa["mesh"]["n_vertices"]
-    # a client cannot choose an id: an unknown one gets a fresh session with a new id
-    status, got, st = server.json("GET", "/api/model", sid="my-own-id")
+    # a client cannot choose an id: an unknown one reads an empty model and creates nothing ...
+    n = len(server.store)
+    status, headers, raw = server.request("GET", "/api/model", sid="my-own-id")
+    assert status == 200 and json.loads(raw)["mesh"] is None and "X-Rigkit-Session" not in headers
+    assert headers["X-Rigkit-Session-Expired"] == "1"
+    # ... and a change sent with it starts a fresh session with a new id
+    status, got, st = server.json("POST", "/api/session.json", json_body={"version": 1, "operations": []},
+                                  sid="my-own-id")
     assert status == 200 and got not in ("my-own-id", a, b) and st["mesh"] is None
-    assert "my-own-id" not in server.store
+    assert "my-own-id" not in server.store and len(server.store) == n + 1
     # the cookie names the session as well as the header does
     status, headers, raw = server.request("GET", "/api/model", headers={"Cookie": f"rigkit_session={a}"})
     assert status == 200 and headers["X-Rigkit-Session"] == a and json.loads(raw)["mesh"] == sa["mesh"]
     # a fresh session's cookie is HttpOnly and SameSite
-    status, headers, _ = server.request("GET", "/api/model")
+    status, headers, _ = server.request("POST", "/api/op", json_body={"op": "clear"})
     assert "HttpOnly" in headers["Set-Cookie"] and "SameSite=strict" in headers["Set-Cookie"]
 
 
@@ -184,8 +191,13 @@ def test_idle_sessions_are_freed(live_server):
         time.sleep(0.1)  # idle timeout 1 s; the reaper runs every 0.25 s
     assert a not in server.store and b not in server.store, "idle sessions were not freed"
     assert server.store.freed >= 2
-    status, got, st = server.json("GET", "/api/model", sid=a)
-    assert got != a and st["mesh"] is None
+    status, headers, raw = server.request("GET", "/api/model", sid=a)
+    assert "X-Rigkit-Session" not in headers and json.loads(raw)["mesh"] is None
+    assert headers["X-Rigkit-Session-Expired"] == "1"  # the page can say so
+    # an operation meant for the freed model is refused (409, saying why), not applied to an empty one
+    status, got, st = server.json("POST", "/api/op", json_body={"op": "add_part", "stroke": ellipse()}, sid=a)
+    assert status == 409 and "expired" in st["error"] and got not in (a, None)
+    assert snapshot(server, got)["mesh"] is None
 
 
 def test_client_paths_are_never_opened(server, tmp_path):
@@ -225,7 +237,7 @@ def test_client_paths_are_never_opened(server, tmp_path):
         # the session id header and the cookie as paths
         for h in ({"X-Rigkit-Session": c}, {"Cookie": f"rigkit_session={c}"}):
             status, headers, raw = server.request("GET", "/api/model", headers=h)
-            assert status == 200 and headers["X-Rigkit-Session"] != c
+            assert status == 200 and headers.get("X-Rigkit-Session") != c
         # the hook sees the server's own opens: a static asset
         status, _, _ = server.request("GET", "/static/style.css", sid=sid)
         assert status == 200

@@ -30,13 +30,35 @@ export function decode(s, Type) {
   return new Type(bytes.buffer);
 }
 
+/** The server said the session this page had is gone (X-Rigkit-Session-Expired); reset by `takeExpired`. */
+let expired = false;
+
+/** Whether an answer since the last call said the session had expired. */
+export function takeExpired() {
+  const e = expired;
+  expired = false;
+  return e;
+}
+
+/** An error answer: the server's message, and its status (409: the session expired). */
+export class ApiError extends Error {
+  /**
+   * @param {string} message
+   * @param {number} status
+   */
+  constructor(message, status) {
+    super(message);
+    this.status = status;
+  }
+}
+
 /**
- * One request; throws an Error with the server's message for a 4xx/5xx answer.
+ * One request; throws an ApiError with the server's message for a 4xx/5xx answer.
  * @param {string} path
- * @param {{method?: string, json?: unknown, body?: BodyInit}} [opts]
+ * @param {{method?: string, json?: unknown, body?: BodyInit, type?: string}} [opts]
  * @returns {Promise<Response>}
  */
-export async function request(path, { method = 'GET', json, body } = {}) {
+export async function request(path, { method = 'GET', json, body, type = 'application/octet-stream' } = {}) {
   /** @type {RequestInit & {headers: Record<string, string>}} */
   const opts = { method, credentials: 'same-origin', headers: {} };
   if (json !== undefined) {
@@ -44,13 +66,14 @@ export async function request(path, { method = 'GET', json, body } = {}) {
     opts.headers['Content-Type'] = 'application/json';
   } else if (body !== undefined) {
     opts.body = body;
-    opts.headers['Content-Type'] = 'application/octet-stream';
+    opts.headers['Content-Type'] = type;
   }
   const r = await fetch(path, opts);
+  if (r.headers.get('X-Rigkit-Session-Expired') === '1') expired = true;
   if (!r.ok) {
     let msg = `${r.status} ${r.statusText}`;
     try { msg = (await r.json()).error || msg; } catch (e) { /* not JSON */ }
-    throw new Error(msg);
+    throw new ApiError(msg, r.status);
   }
   return r;
 }
@@ -75,7 +98,8 @@ export const saveSession = async () => (await request('/api/session.json')).blob
  * @param {string} text a session file
  * @returns {Promise<State>}
  */
-export const loadSession = async (text) => (await request('/api/session.json', { method: 'POST', body: text })).json();
+export const loadSession = async (text) =>
+  (await request('/api/session.json', { method: 'POST', body: text, type: 'application/json' })).json();
 
 /**
  * @param {ArrayBuffer} data a GLB file

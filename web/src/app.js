@@ -31,6 +31,20 @@ import { $, Ui } from './ui.js';
  */
 export const roundPt = (p) => [Math.round(p[0] * 100) / 100, Math.round(p[1] * 100) / 100];
 
+/** The browser storage key of the autosaved session file (the server's session file, after every change). */
+export const AUTOSAVE_KEY = 'rigkit-autosave';
+/** Autosaves larger than this many characters are not kept (browser storage holds about 5 MB per site). */
+export const AUTOSAVE_MAX = 4_000_000;
+
+/**
+ * Whether a session file's text has operations to replay.
+ * @param {string | null} text
+ */
+const hasOperations = (text) => {
+  if (!text) return false;
+  try { return (JSON.parse(text).operations ?? []).length > 0; } catch (e) { return false; }
+};
+
 export class App {
   constructor() {
     this.ui = new Ui();
@@ -47,6 +61,44 @@ export class App {
     this.inFlight = 0;
     /** the first state has arrived (or the server could not be reached) */
     this.ready = false;
+    /** @type {ReturnType<typeof setTimeout> | undefined} the pending autosave */
+    this.autosaveTimer = undefined;
+  }
+
+  /** Save the session file in the browser's storage soon (after the last of a burst of changes). */
+  scheduleAutosave() {
+    clearTimeout(this.autosaveTimer);
+    this.autosaveTimer = setTimeout(() => this.autosave(), 400);
+  }
+
+  /** Save the session file in the browser's storage now (nothing when it is too large or storage is off). */
+  async autosave() {
+    try {
+      const text = await (await api.saveSession()).text();
+      if (text.length <= AUTOSAVE_MAX) localStorage.setItem(AUTOSAVE_KEY, text);
+      else localStorage.removeItem(AUTOSAVE_KEY);
+    } catch (e) { /* storage full or disabled, or the server is gone: the next change tries again */ }
+  }
+
+  /**
+   * Replay the autosaved session into the server's (new, empty) session; true when there was one.
+   * @param {string} why what happened, for the status line
+   */
+  async restoreAutosave(why) {
+    let text = null;
+    try { text = localStorage.getItem(AUTOSAVE_KEY); } catch (e) { /* storage disabled */ }
+    if (!hasOperations(text)) {
+      if (why) this.ui.setStatus(`${why}; there was no autosave in this browser to restore`, true);
+      return false;
+    }
+    try {
+      this.applyState(await this.ui.whileBusy('Restoring', () => api.loadSession(/** @type {string} */ (text))));
+      this.ui.setStatus(`${why ? why + '; ' : ''}restored your work from this browser's autosave`);
+      return true;
+    } catch (err) {
+      this.ui.setStatus(`could not restore the autosave: ${/** @type {Error} */ (err).message}`, true);
+      return false;
+    }
   }
 
   /** @param {Tool} tool */
@@ -143,8 +195,15 @@ export class App {
       const rec = { op: req.op, points: nPoints, total_ms: t1 - t0, server_ms: st.op_ms, fetch_ms: tFetched - t0, rev: st.rev };
       this.events.dispatchEvent(new CustomEvent('op', { detail: rec }));
       this.ui.setStatus(`${req.op.replace('_', ' ')}: done in ${rec.total_ms.toFixed(0)} ms (library ${st.op_ms.toFixed(0)} ms)`);
+      this.scheduleAutosave();
       return st;
     } catch (err) {
+      if (err instanceof api.ApiError && err.status === 409) { // the session expired: the server's model is gone
+        api.takeExpired();
+        const back = await this.restoreAutosave('your session had expired');
+        if (back) this.ui.setStatus(`your session had expired and was restored from this browser's autosave; ${req.op.replace('_', ' ')} was not applied: do it again`, true);
+        return null;
+      }
       this.ui.setStatus(`${req.op.replace('_', ' ')} failed: ${/** @type {Error} */ (err).message}`, true);
       if (req.op === 'pose' && rig.state) this.applyState(rig.state); // back to the server's pose
       return null;
@@ -156,7 +215,10 @@ export class App {
   /** @param {string} op undo, redo or clear */
   simpleOp(op) {
     const label = { undo: 'Undoing', redo: 'Redoing', clear: 'Clearing' }[op] ?? op;
-    if (op === 'clear') this.rig.selectedBone = -1;
+    if (op === 'clear') {
+      if (this.rig.state?.mesh && !window.confirm('Clear the whole model? (Undo brings it back.)')) return null;
+      this.rig.selectedBone = -1;
+    }
     return this.runOp({ op }, label, performance.now());
   }
 
@@ -209,6 +271,7 @@ export class App {
       const text = await file.text();
       this.applyState(await this.ui.whileBusy('Loading session', () => api.loadSession(text)));
       this.ui.setStatus(`loaded ${file.name}`);
+      this.scheduleAutosave();
     } catch (err) { this.ui.setStatus(`load failed: ${/** @type {Error} */ (err).message}`, true); }
   }
 
@@ -228,6 +291,7 @@ export class App {
       } else throw new Error('choose a .glb file, or an .obj with an optional .tgf');
       this.applyState(st);
       this.ui.setStatus(`imported ${files.map((f) => f.name).join(' + ')}`);
+      this.scheduleAutosave();
     } catch (err) { this.ui.setStatus(`import failed: ${/** @type {Error} */ (err).message}`, true); }
   }
 
@@ -236,9 +300,16 @@ export class App {
     this.resize();
     this.rig.warmShaders();
     try {
-      this.applyState(await api.getModel());
+      const st = await api.getModel();
+      this.applyState(st);
+      const expired = api.takeExpired();
+      let saved = null;
+      try { saved = localStorage.getItem(AUTOSAVE_KEY); } catch (e) { /* storage disabled */ }
+      // an empty model on the server but work in this browser's autosave: the session expired or the server restarted
+      if (!st.mesh && hasOperations(saved)) await this.restoreAutosave(expired ? 'your session had expired' : 'the server had no model for this page');
+      else if (expired && !st.mesh) this.ui.setStatus('your session had expired and this browser has no autosave of it: draw an outline', true);
+      else this.ui.setStatus('ready: draw an outline');
       this.ready = true;
-      this.ui.setStatus('ready: draw an outline');
     } catch (err) {
       this.ui.setStatus(`cannot reach the server: ${/** @type {Error} */ (err).message}`, true);
       this.ready = true;

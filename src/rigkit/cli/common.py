@@ -88,9 +88,18 @@ def dispatch(parser: argparse.ArgumentParser, argv=None) -> int:
     except InputError as err:
         print(error_message(parser, args, err), file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as err:  # Ctrl+C, or SIGTERM inside an OutputSet (rigkit.io.atomic.Interrupted)
+        signum = getattr(err, "signum", 2)
+        print("interrupted" if signum == 2 else f"terminated (signal {signum})", file=sys.stderr)
+        return 128 + signum
+    except OSError as err:  # the system refused a read or write the readers and writers did not see coming
+        if err.filename is None:
+            raise
+        print(f"rigkit {args.command}: error: {err.filename}: {err.strerror or err}", file=sys.stderr)
+        return 2
+    except RecursionError:
+        print(f"rigkit {args.command}: error: an input is nested too deeply", file=sys.stderr)
+        return 2
 
 
 def check_output_folder(path) -> None:

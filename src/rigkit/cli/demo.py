@@ -21,8 +21,12 @@ from rigkit.core.errors import InputError
 STEP_COMMANDS = (skin, field, sketch, face)
 
 
-def steps(out: Path, examples) -> list[tuple[str, list[str]]]:
-    """The demo's commands as ``(title, argv)``; ``examples(name)`` gives a bundled input's path."""
+def steps(out: Path, examples, face_kind: str = "toy") -> list[tuple[str, list[str]]]:
+    """The demo's commands as ``(title, argv)``; ``examples(name)`` gives a bundled input's path.
+
+    ``face_kind`` is what :func:`rigkit.datasets.write_demo_face` wrote: ``"ict"`` (a decimated ICT face, a
+    capture session with its requested expressions as guesses) or ``"toy"``.
+    """
     creature, tgf, pose = (str(examples(n)) for n in ("creature.obj", "creature.tgf", "creature-pose.dmat"))
     face_dir = out / "face"
     return [
@@ -44,10 +48,13 @@ def steps(out: Path, examples) -> list[tuple[str, list[str]]]:
              f"{out}/sketch.png", "--json", f"{out}/sketch.json"],
         ),
         (
-            "personalised facial rig from a toy generic rig, an actor and 8 scans",
+            "personalised facial rig from the ICT face (decimated), an actor and 24 scans" if face_kind == "ict"
+            else "personalised facial rig from a toy generic rig, an actor and 8 scans",
             ["face", "--generic", f"{face_dir}/input/generic", "--target", f"{face_dir}/input/actor.obj",
              "--samples", f"{face_dir}/input/scans", "-o", f"{face_dir}/rig", "--png", f"{face_dir}/face.png",
-             "--json", f"{face_dir}/stats.json"],
+             "--json", f"{face_dir}/stats.json"]
+            + (["--weights-init", f"{face_dir}/input/guesses.json", "--rigid-mask", f"{face_dir}/input/rigid.json"]
+               if face_kind == "ict" else []),
         ),
     ]
 
@@ -61,13 +68,14 @@ def register(sub):
 
 def run(args) -> int:
     # Deferred imports: rigkit.datasets loads the face system (scipy), which `rigkit --help` does not need
-    from rigkit.datasets import example_path, write_toy_face  # deferred, see above
+    from rigkit.datasets import example_path, write_demo_face  # deferred, see above
 
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    write_toy_face(out / "face" / "input")  # generated rather than stored: the toy face rig and its scans
+    # generated rather than stored: the ICT face decimated (with ../shared) or the toy face, and scans
+    _, face_kind = write_demo_face(out / "face" / "input")
     parser = build_parser(STEP_COMMANDS)
-    for title, argv in steps(out, example_path):
+    for title, argv in steps(out, example_path, face_kind):
         if args.quiet:
             argv = argv + ["--quiet"]
         print(f"\n== {title}\n$ rigkit {shlex.join(argv)}", flush=True)

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from rigkit.cli.common import Progress, add_parser, add_settings, check_output_folder, write_json
+from rigkit.core.errors import InputError
 from rigkit.io import write_mesh
 from rigkit.io.settings import load_params
 
@@ -22,11 +23,13 @@ file formats:
                        (exclusive_guesses), e.g. the expression the actor was asked for
   --combos FILE        JSON {"comboName": ["shapeA", "shapeB", ...]}
   --keep FILE          JSON list or text file (one per line) of shapes not to optimise
-  --settings FILE      TOML or JSON with any FaceParams key: iterations, beta, beta_final,
-                       kappa, theta, sparseness, closeness, closeness_final,
+  --settings FILE      TOML or JSON with any FaceParams key: iterations, beta, beta_min,
+                       beta_max, n_betas, cv_folds, untested_shapes, beta_untested,
+                       noise_shrink, kappa, theta, sparseness, closeness, closeness_final,
                        refit_weights, exclusive_guesses, tolerance, rigid_threshold,
                        split_asymmetric, split_width, chunk, weight_solver
-outputs (in -o OUTDIR): neutral.obj, <shape>.obj and <combo>.obj (input polygons kept),
+outputs (in -o OUTDIR): neutral.obj, <shape>.obj and <combo>.obj (input polygons kept; names must
+  be plain file names, distinct ignoring case, not neutral/rig/weights/debug),
   rig.glb (morph targets), weights.json (per scan: weights, rotation R and translation t
   with v_rig = R v_scan + t, residual), debug/iterN/*.obj with --debug
 """
@@ -64,6 +67,8 @@ def run(args) -> int:
     # matplotlib load only when the command runs: with every system imported at module level `rigkit --help`
     # takes 0.95 s, not 0.3 s
     from rigkit.face import FaceParams, build_face_rig, files, split_asymmetric  # deferred, see above
+    from rigkit.face.combos import check_combos, check_output_names  # deferred, see above
+    from rigkit.face.pipeline import guesses_array  # deferred, see above
     from rigkit.io.gltf import write_glb  # deferred, see above
 
     out = Path(args.output)
@@ -82,10 +87,18 @@ def run(args) -> int:
             rigid = files.read_mask(args.rigid_mask, n) if args.rigid_mask else None
             guesses = files.read_json(args.weights_init, "weights-init") if args.weights_init else None
             keep = files.read_keep(args.keep) if args.keep else ()
-        out.mkdir(parents=True, exist_ok=True)
+            # every option is checked here, naming its file, before anything is written
+            # the names of the rig's shapes (split into halves first with split_asymmetric)
+            shape_names = list(split_asymmetric(generic, 1.0).names if params.split_asymmetric else generic.names)
+            check_output_names(shape_names, "blendshape", args.generic)
+            if combos is not None:
+                combos = check_combos(combos, shape_names, args.combos)
+            if guesses is not None:
+                guesses = guesses_array(guesses, scan_names, shape_names, args.weights_init)
+            for k in keep:
+                if k not in shape_names and not {k + "_L", k + "_R"} <= set(shape_names):
+                    raise InputError(f"unknown blendshape {k!r}", args.keep)
         mesh = target
-        # the names of the rig's shapes (split into halves first with split_asymmetric), for --debug
-        shape_names = list(split_asymmetric(generic, 1.0).names if params.split_asymmetric else generic.names)
 
         def on_iteration(i, deltas, W):  # noqa: ARG001 - the pipeline's callback signature
             d = out / "debug" / f"iter{i}"
@@ -99,6 +112,7 @@ def run(args) -> int:
                                  combo_shapes=combo_shapes, on_iteration=on_iteration if args.debug else None,
                                  progress=prog)
         with prog.step("write"):
+            out.mkdir(parents=True, exist_ok=True)
             write_mesh(out / "neutral.obj", mesh, res.rig.neutral)
             for name, delta in zip(res.rig.names, res.rig.deltas):
                 write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)

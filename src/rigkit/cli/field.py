@@ -2,13 +2,33 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
-from rigkit.cli.common import Progress, add_parser, add_settings, check_output_folder, write_json
+import numpy as np
+
+from rigkit.cli.common import Progress, add_parser, add_settings, write_json
 from rigkit.core.errors import InputError
 from rigkit.core.rig import check_weights
 from rigkit.io import read_dmat, read_mesh, read_tgf
+from rigkit.io.atomic import OutputSet
 from rigkit.io.settings import load_params
+
+#: how far given skinning weights may stray from [0, 1] and from rows summing to 1 (BBW's solver tolerance)
+WEIGHT_TOLERANCE = 1e-3
+
+
+def check_partition_of_unity(W: np.ndarray, source) -> np.ndarray:
+    """``W`` if its entries are in [0, 1] and its rows sum to 1 (within :data:`WEIGHT_TOLERANCE`), else InputError."""
+    tol = WEIGHT_TOLERANCE
+    lo, hi = float(W.min()), float(W.max())
+    if lo < -tol or hi > 1 + tol:
+        raise InputError(f"skinning weights must be in [0, 1]; these range over [{lo:.3g}, {hi:.3g}]", source)
+    sums = W.sum(axis=1)
+    bad = np.abs(sums - 1.0) > tol
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise InputError(f"skinning weights must sum to 1 at every vertex; vertex {k} sums to {sums[k]:.3g} "
+                         f"({int(bad.sum())} vertices do not)", source)
+    return W
 
 
 def register(sub):
@@ -42,34 +62,40 @@ def run(args) -> int:
     # `rigkit --help` takes 0.3 s, not the 0.95 s it takes with every system imported at module level
     from rigkit.field import FieldParams, compute_rig_field, write_field_outputs  # deferred, see above
 
-    out = Path(args.output)
-    check_output_folder(out)
     if args.preset and args.settings:
         raise InputError("give either --preset or --settings, not both", "--settings")
+    outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
+    out = outs.add(args.output, "-o", folder=True)
+    json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
+    outs.check_inputs(args.mesh, args.rig, args.weights, args.settings)
     prog = Progress(["read", "weights and field", "figures and output"], args.quiet, desc="field")
-    try:
-        with prog.step("read"):
-            params = load_params(FieldParams, args.settings, base=FieldParams.preset(args.preset or "default"),
-                                 lambda_align=args.lambda_align, lambda_smooth=args.lambda_smooth,
-                                 lambda_orth=args.lambda_orth)
-            mesh = read_mesh(args.mesh)
-            skel = read_tgf(args.rig)
-            W = None
-            if args.weights:
-                W = check_weights(read_dmat(args.weights), mesh.n_vertices, skel.n_bones, args.weights)
-        with prog.step("weights and field"):
-            res = compute_rig_field(mesh, skel, W=W, skinning=args.skinning or "bbw", params=params, progress=prog)
-        with prog.step("figures and output"):
-            figures = None
-            if args.png:
-                from rigkit.viz.field import field_figures  # deferred: matplotlib loads only with --png
+    with outs:
+        try:
+            with prog.step("read"):
+                params = load_params(FieldParams, args.settings, base=FieldParams.preset(args.preset or "default"),
+                                     lambda_align=args.lambda_align, lambda_smooth=args.lambda_smooth,
+                                     lambda_orth=args.lambda_orth)
+                mesh = read_mesh(args.mesh)
+                skel = read_tgf(args.rig)
+                W = None
+                if args.weights:
+                    W = check_weights(read_dmat(args.weights), mesh.n_vertices, skel.n_bones, args.weights)
+                    W = check_partition_of_unity(W, args.weights)
+            with prog.step("weights and field"):
+                res = compute_rig_field(mesh, skel, W=W, skinning=args.skinning or "bbw", params=params,
+                                        progress=prog)
+            with prog.step("figures and output"):
+                figures = None
+                if args.png:
+                    from rigkit.viz.field import field_figures  # deferred: matplotlib loads only with --png
 
-                figures = field_figures(res)
-            written = write_field_outputs(out, res, figures=figures)
-            if args.json:
-                write_json(args.json, res.to_dict())
-    finally:
-        prog.close()
+                    figures = field_figures(res)
+                write_field_outputs(outs.stage(out), res, figures=figures)
+                if json_out is not None:
+                    write_json(outs.stage(json_out), res.to_dict())
+                written = outs.commit()
+        finally:
+            prog.close()
     if not args.quiet:
         st = res.to_dict()
         print(

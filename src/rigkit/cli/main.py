@@ -12,12 +12,12 @@ from __future__ import annotations
 import sys
 
 from rigkit import __version__
-from rigkit.cli import demo, face, field, serve, sketch, skin
+from rigkit.cli import batch, demo, face, field, quad, serve, sketch, skin
 from rigkit.cli.common import build_parser as build_command_parser
 from rigkit.cli.common import dispatch
 
 #: the command modules, in the order ``--help`` lists them
-COMMANDS = (demo, skin, field, sketch, face, serve)
+COMMANDS = (demo, skin, field, quad, sketch, face, serve, batch)
 
 
 def build_parser():

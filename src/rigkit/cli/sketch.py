@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from rigkit.cli.common import Progress, add_parser, add_settings, write_json
+from rigkit.io.atomic import OutputSet
 from rigkit.io.settings import load_params
 
 
@@ -27,18 +28,25 @@ def run(args) -> int:
     from rigkit.sketch import SketchParams, load_session  # deferred, see above
     from rigkit.viz.sketch import plot_model  # deferred, see above
 
-    prog = Progress(["replay", "export"] + (["figure"] if args.png else []), quiet=args.quiet, desc="sketch")
-    try:
-        with prog.step("replay"):
-            params = load_params(SketchParams, args.settings)
-            model = load_session(args.session, params, progress=prog)
-        with prog.step("export"):
-            model.to_glb(args.output)
-        if args.png:
-            with prog.step("figure"):
-                plot_model(args.png, model)
-    finally:
-        prog.close()
-    if args.json:
-        write_json(args.json, model.stats())
+    outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
+    glb = outs.add(args.output, "-o", suffixes=(".glb",))
+    png = outs.add(args.png, "--png", suffixes=(".png",)) if args.png else None
+    stats = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
+    outs.check_inputs(args.session, args.settings)
+    prog = Progress(["replay", "export"] + (["figure"] if png else []), quiet=args.quiet, desc="sketch")
+    with outs:
+        try:
+            with prog.step("replay"):
+                params = load_params(SketchParams, args.settings)
+                model = load_session(args.session, params, progress=prog)
+            with prog.step("export"):
+                model.to_glb(outs.stage(glb))
+            if png is not None:
+                with prog.step("figure"):
+                    plot_model(outs.stage(png), model)
+            if stats is not None:
+                write_json(outs.stage(stats), model.stats())
+            outs.commit()
+        finally:
+            prog.close()
     return 0

@@ -33,6 +33,9 @@ def register(sub):
     p.add_argument("--png", metavar="FIG.png", help="figure: mesh coloured by dominant bone, skeleton over it")
     p.add_argument("--bone", type=int, help="in the figure, show this bone's weight instead")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
+    p.add_argument("--max-influences", type=int, default=4, metavar="K",
+                   help="bones per vertex kept (the strongest, renormalised) in the weights written, posed and "
+                        "exported (default 4, what glTF players read from JOINTS_0; above 4 the GLB gets JOINTS_1...)")
     p.add_argument("--workers", type=int, metavar="N",
                    help="BBW: worker processes for the bones (default: one per available core; 1: none)")
     p.set_defaults(func=run)
@@ -48,6 +51,7 @@ def run(args) -> int:
         dqs,
         forward_kinematics,
         lbs,
+        limit_influences,
         posed_joints,
         read_pose,
     )
@@ -56,6 +60,8 @@ def run(args) -> int:
         raise InputError("output must be a .glb file", args.output)
     if args.posed_out and not args.pose:
         raise InputError("--posed-out needs --pose", "--posed-out")
+    if args.max_influences < 1:
+        raise InputError(f"--max-influences must be at least 1, got {args.max_influences}", "--max-influences")
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be at least 1, got {args.workers}", "--workers")
     t0 = time.perf_counter()
@@ -71,9 +77,10 @@ def run(args) -> int:
         with prog.step("weights"):
             extra = {"workers": args.workers} if args.method == "bbw" and args.workers is not None else {}
             res = compute_weights(mesh, skel, method=args.method, progress=prog, **extra)
-        rig = Rig(mesh, skel, res.W)
+        # One rig for every output: the weights written, posed, drawn and exported keep the same K influences.
+        rig = Rig(mesh, skel, limit_influences(res.W, args.max_influences))
         with prog.step("export"):
-            write_glb(args.output, mesh, skeleton=skel, W=rig.W)
+            write_glb(args.output, mesh, skeleton=skel, W=rig.W, max_influences=args.max_influences)
             if args.weights_out:
                 write_dmat(args.weights_out, rig.W)
         posed = None
@@ -99,6 +106,7 @@ def run(args) -> int:
         "faces": mesh.n_faces,
         "bones": skel.n_bones,
         **res.to_dict(),
+        "max_influences": args.max_influences,
         "time_total_s": time.perf_counter() - t0,
     }
     if args.json:
@@ -108,5 +116,6 @@ def run(args) -> int:
             f"{args.output}: {mesh.n_vertices} vertices, {skel.n_bones} bones, {args.method} weights in "
             f"{res.timings.get('total', stats['time_s']):.2f} s, partition error {stats['max_partition_error']:.1e}, "
             f"{stats['unreached_vertices']} unreached vertices"
+            + (f", {stats['rigid_islands']} rigid islands" if stats["rigid_islands"] else "")
         )
     return 0

@@ -87,8 +87,12 @@ def massmatrix(V: np.ndarray, F: np.ndarray, kind: str = "barycentric") -> sp.di
     ----------
     V : (n, 3) float array
     F : (m, 3) int array
-    kind : {"barycentric"}
-        The only lumping implemented (libigl's ``MASSMATRIX_TYPE_BARYCENTRIC``).
+    kind : {"barycentric", "voronoi"}
+        ``"barycentric"``: a third of each incident face (libigl's
+        ``MASSMATRIX_TYPE_BARYCENTRIC``). ``"voronoi"``: Meyer et al.'s mixed
+        Voronoi area (libigl's ``MASSMATRIX_TYPE_VORONOI``): each corner's
+        Voronoi cell, or for an obtuse triangle half its area at the obtuse
+        corner and a quarter at the others.
 
     Returns
     -------
@@ -100,13 +104,23 @@ def massmatrix(V: np.ndarray, F: np.ndarray, kind: str = "barycentric") -> sp.di
     >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])
     >>> np.round(massmatrix(V, np.array([[0, 1, 2]])).diagonal(), 12).tolist()
     [0.166666666667, 0.166666666667, 0.166666666667, 0.0]
+    >>> massmatrix(V, np.array([[0, 1, 2]]), kind="voronoi").diagonal().tolist()  # right angle at 0
+    [0.25, 0.125, 0.125, 0.0]
     """
-    if kind != "barycentric":
-        raise ParamError("kind", f"unknown mass matrix kind {kind!r}; only 'barycentric'")
+    if kind not in ("barycentric", "voronoi"):
+        raise ParamError("kind", f"unknown mass matrix kind {kind!r}; 'barycentric' or 'voronoi'")
     n = V.shape[0]
     area = face_areas(V, F)
-    m = np.bincount(F.ravel(), weights=np.repeat(area / 3.0, 3), minlength=n)
-    return sp.diags(m)
+    if kind == "barycentric":
+        return sp.diags(np.bincount(F.ravel(), weights=np.repeat(area / 3.0, 3), minlength=n))
+    cw = cotangent_weights(V, F)  # cot / 2 of each corner's angle
+    l2 = np.stack([((V[F[:, (k + 1) % 3]] - V[F[:, (k + 2) % 3]]) ** 2).sum(1) for k in range(3)], axis=1)
+    # Voronoi part of corner k: (cot_j |e_j|^2 + cot_i |e_i|^2) / 8 over the two other corners i, j.
+    A = np.stack([(cw[:, (k + 1) % 3] * l2[:, (k + 1) % 3] + cw[:, (k + 2) % 3] * l2[:, (k + 2) % 3]) / 4.0 for k in range(3)], axis=1)
+    obtuse = cw < 0
+    ob = obtuse.any(axis=1)
+    A[ob] = np.where(obtuse[ob], area[ob, None] / 2.0, area[ob, None] / 4.0)
+    return sp.diags(np.bincount(F.ravel(), weights=A.ravel(), minlength=n))
 
 
 def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:

@@ -26,6 +26,32 @@ import threading
 _SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
 
+#: Environment variable that caps the worker processes of :func:`process_map` (``rigkit batch`` sets it
+#: to 1 inside a job: the job's dask worker already is its share of the cores).
+WORKERS_ENV = "RIGKIT_WORKERS"
+
+
+def worker_limit() -> int | None:
+    """The cap on worker processes that :data:`WORKERS_ENV` sets, if it is set to a positive integer.
+
+    Returns
+    -------
+    int or None
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ[WORKERS_ENV] = "1"
+    >>> worker_limit(), process_map(divmod, 7, [2, 3], workers=4)
+    (1, [(3, 1), (2, 1)])
+    >>> del os.environ[WORKERS_ENV]
+    >>> worker_limit() is None
+    True
+    """
+    value = os.environ.get(WORKERS_ENV, "").strip()
+    return int(value) if value.isdigit() and int(value) >= 1 else None
+
+
 def available_cpus() -> int:
     """CPUs this process may run on (its affinity mask where the OS has one).
 
@@ -106,7 +132,7 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
     [(3, 1), (2, 1)]
     """
     items = list(items)
-    workers = min(available_cpus() if workers is None else int(workers), len(items))
+    workers = min(available_cpus() if workers is None else int(workers), len(items), worker_limit() or len(items))
     done = [0]
     lock = threading.Lock()
 
@@ -129,7 +155,8 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
     procs = []
     try:
         for _ in range(workers):
-            procs.append(subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env))
+            procs.append(subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel", str(os.getpid())],
+                                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env))
     except (OSError, ValueError):  # no usable interpreter (e.g. embedded Python): work here
         for p in procs:
             p.kill()
@@ -192,10 +219,44 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
     return results
 
 
+def _die_with_parent(parent: int) -> None:  # pragma: no cover - runs in the worker processes
+    """End this worker as soon as its parent is gone (killed with SIGKILL or SIGTERM).
+
+    Without this a worker finishes its item first (tens of seconds of BBW)
+    and then dies on the closed pipe. On Linux the kernel sends SIGKILL at
+    the parent's death (``PR_SET_PDEATHSIG``); everywhere a watchdog thread
+    also checks the parent id twice a second. ``parent`` is the id the
+    parent passed on the command line: a parent killed while this worker was
+    still starting is noticed too (its last messages may still sit in the
+    pipe).
+    """
+    import signal
+    import time
+
+    try:
+        import ctypes  # deferred: only workers need libc's prctl
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError, TypeError):
+        pass
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _die_with_parent(int(sys.argv[1]) if len(sys.argv) > 1 else os.getppid())
     # Results go to a private copy of the pipe; file descriptor 1 and
     # sys.stdout then point at stderr, so stray prints (Python's or a C
     # library's) cannot corrupt the results.
@@ -219,9 +280,12 @@ def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
         except Exception as exc:  # noqa: BLE001 - sent back and re-raised by the parent
             reply = (False, exc)
         try:
-            _send(out, reply)
-        except (pickle.PicklingError, TypeError, AttributeError):
-            _send(out, (False, RuntimeError(f"{type(reply[1]).__name__}: {reply[1]}")))
+            try:
+                _send(out, reply)
+            except (pickle.PicklingError, TypeError, AttributeError):
+                _send(out, (False, RuntimeError(f"{type(reply[1]).__name__}: {reply[1]}")))
+        except (BrokenPipeError, OSError):  # the parent is gone: nothing to report to, no traceback
+            os._exit(1)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -14,6 +14,7 @@ weights) made from the true blendshapes, moved rigidly, plus noise. See
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,6 +25,7 @@ from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
 from rigkit.core.topology import fan_triangulate
 from rigkit.face.blendshapes import BlendshapeRig, GenericModel
+from rigkit.face.files import load_ict
 from rigkit.face.pipeline import default_anchors
 from rigkit.face.transfer import GradientOperator, deformation_transfer
 from rigkit.io import write_mesh
@@ -336,3 +338,200 @@ def write_toy_face(out) -> Path:
     for j, s in enumerate(a.scans):
         write_mesh(out / "scans" / f"scan{j:02d}.obj", mesh, s)
     return out
+
+
+def _varied_shapes(T, V, rng, diag, scale_range, gain, off):
+    """True shapes ``s_i g_i(x) T_i + |T_i| o_i(x)``: per-shape scale, smooth gain, smooth offsets off ``T_i``."""
+    k = len(T)
+    true = np.empty_like(T)
+    scales = rng.uniform(*scale_range, size=k)
+    for i in range(k):  # k smooth fields (a loop over shapes, not vertices)
+        g = 1.0 + gain * _smooth_field(V, rng, 6, 0.15 * diag, 1)
+        u = _smooth_field(V, rng, 6, 0.15 * diag, 3)
+        nt = np.linalg.norm(T[i], axis=1, keepdims=True)
+        d = T[i] / np.maximum(nt, 1e-300)
+        u -= np.sum(u * d, axis=1, keepdims=True) * d  # off the shape's own direction at every vertex
+        u /= np.linalg.norm(u, axis=1).max() or 1.0
+        true[i] = scales[i] * (g * T[i] + off * nt * u)
+    return true, scales
+
+
+def _session_weights(k, total, n_train, rng, weight_range, extra):
+    """Capture-session weights: 1-2 requested shapes per scan, sometimes a weak extra one."""
+    W = np.zeros((total, k))
+    req = np.zeros((total, k), bool)
+    cover = list(rng.permutation(k))
+    for j in range(total):
+        n_req = 1 + int(rng.uniform() < 0.5)
+        idx = [cover.pop() for _ in range(min(n_req, len(cover)))] if j < n_train else []
+        while len(idx) < n_req:
+            c = int(rng.integers(k))
+            if c not in idx:
+                idx.append(c)
+        W[j, idx] = rng.uniform(*weight_range, size=len(idx))
+        req[j, idx] = True
+        if rng.uniform() < extra:
+            others = np.nonzero(~req[j])[0]
+            W[j, others[rng.integers(len(others))]] = rng.uniform(0.05, 0.25)
+    return W, req
+
+
+def make_varied_actor(model: GenericModel, seed: int = 0, setup: str = "blind", noise: float = 0.01,
+                      n_scans: int = 24, n_holdout: int = 12, identity_scale: float = 1.0,
+                      scale_range=(0.76, 1.35), gain: float = 0.25, off: float = 0.2, mix=(2, 5),
+                      weight_range=None, extra: float = 0.3, rotation_deg: float = 10.0,
+                      translation: float = 0.05) -> SyntheticActor:
+    """A held-out actor as a new user brings one: varied expressions, blind mixes or a session, absolute noise.
+
+    Parameters
+    ----------
+    model : GenericModel
+        Generic rig, identity modes (every mode is used) and rigid mask.
+    seed : int
+        Seed of every random choice.
+    setup : {"blind", "session"}
+        ``blind``: each scan a random mix of ``mix`` (2 to 5) shapes at weights
+        in ``weight_range`` (default [0.3, 1]), nothing known about them.
+        ``session``: each scan 1 or 2 requested shapes at weights in
+        ``weight_range`` (default [0.6, 1]), with probability ``extra`` a weak
+        (0.05-0.25) shape the actor was not asked for; ``requested`` holds the
+        requested shapes (the guesses a session gives: 1 for each).
+    noise : float
+        Gaussian noise standard deviation per coordinate, in the model's units
+        (ICT: cm, so 0.01 is 0.1 mm).
+    n_scans, n_holdout : int
+        Training scans and held-back scans.
+    identity_scale : float
+        Standard deviation of the identity weights (ICT's sampler: 1).
+    scale_range : (float, float)
+        Range of each true shape's overall scale relative to the transferred one.
+    gain, off : float
+        Spatially varying gain on each transferred offset (``1 + gain a(x)``,
+        ``|a| <= 1``) and offsets off its direction (``off |T_i| u(x)``): the
+        actor-specific changes, smooth with a length scale of 15 % of the head.
+    rotation_deg, translation : float
+        Largest head rotation (degrees) and translation (fraction of the head size).
+
+    Returns
+    -------
+    SyntheticActor
+        ``requested`` is set for ``session`` (None for ``blind``).
+
+    Notes
+    -----
+    Unlike :func:`make_synthetic_actor` the actor-specific change is not made
+    orthogonal to the transferred shape: each true shape also has its own
+    overall scale (0.76-1.35), which scans cannot tell from its weights.
+    """
+    if setup not in ("blind", "session"):
+        raise InputError(f"unknown set-up {setup!r}; use blind or session")
+    rng = np.random.default_rng(seed)
+    g = model.rig
+    k = g.n_shapes
+    nid = len(model.identity_deltas)
+    N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
+    op = GradientOperator(N, g.F, fixed=default_anchors(g))
+    T, _ = deformation_transfer(g.neutral, g.deltas, N, g.F, operator=op)
+    diag = float(np.linalg.norm(N.max(0) - N.min(0)))
+    true, _ = _varied_shapes(T, N, rng, diag, scale_range, gain, off)
+    total = n_scans + n_holdout
+    if setup == "blind":
+        lo, hi = weight_range or (0.3, 1.0)
+        W = np.zeros((total, k))
+        for j in range(total):
+            idx = rng.choice(k, int(rng.integers(mix[0], mix[1] + 1)), replace=False)
+            W[j, idx] = rng.uniform(lo, hi, size=len(idx))
+        requested = None
+    else:
+        W, req = _session_weights(k, total, n_scans, rng, weight_range or (0.6, 1.0), extra)
+        requested = req[:n_scans].astype(float)
+    poses = N + np.tensordot(W, true, axes=(1, 0))
+    Rm = Rotation.from_rotvec(
+        rng.normal(size=(total, 3)) / np.sqrt(3) * np.deg2rad(rotation_deg) * rng.uniform(0, 1, (total, 1))
+    ).as_matrix()
+    tm = rng.uniform(-1, 1, (total, 3)) * translation * diag
+    scans = np.einsum("bij,bnj->bni", Rm, poses) + tm[:, None] + rng.normal(scale=noise, size=poses.shape)
+    return SyntheticActor(g, model.rigid, N, true, scans[:n_scans], W[:n_scans], Rm[:n_scans], tm[:n_scans],
+                          scans[n_scans:], W[n_scans:], requested=requested)
+
+
+def decimate_model(model: GenericModel, n_faces: int = 4000) -> GenericModel:
+    """The same generic model on a decimated mesh (libigl's shortest-edge collapse through gpytoolbox).
+
+    Every kept vertex keeps its original position, offsets and identity modes
+    (the decimation's vertex map), so the decimated shapes are samples of the
+    full ones; the rigid mask keeps the vertices that were rigid. Needs the
+    ``gpytoolbox`` package (the ``sketch`` extra).
+
+    Parameters
+    ----------
+    model : GenericModel
+    n_faces : int
+        Triangles wanted.
+    """
+    import gpytoolbox  # deferred: optional dependency (the sketch extra), only for the demo's real face
+
+    g = model.rig
+    _, G, _, J = gpytoolbox.decimate(g.neutral, g.F, num_faces=int(n_faces))
+    J = np.asarray(J, dtype=np.int64)
+    rig = BlendshapeRig(g.neutral[J], g.deltas[:, J], g.names, np.asarray(G, dtype=np.int64),
+                        source=f"{g.source} (decimated)")
+    inv = np.full(g.n_vertices, -1)
+    inv[J] = np.arange(len(J))
+    rigid = inv[model.rigid]
+    return GenericModel(rig, model.identity_deltas[:, J], np.sort(rigid[rigid >= 0]))
+
+
+def ict_path():
+    """The shared ICT-FaceKit file (``../shared/data/faces/ict/ict_skin_blendshapes.npz``) if present, else None.
+
+    Looked for beside the current folder and beside the source tree (a
+    checkout next to ``shared/``); a plain ``pip install`` has neither.
+    """
+    rel = Path("shared") / "data" / "faces" / "ict" / "ict_skin_blendshapes.npz"
+    for base in (Path.cwd().parent, Path.cwd(), Path(__file__).resolve().parents[3].parent):
+        if (base / rel).is_file():
+            return base / rel
+    return None
+
+
+def write_demo_face(out, n_faces: int = 4000) -> tuple[Path, str]:
+    """The face example of ``rigkit demo``: the ICT face, decimated, when the shared data is there; else the toy.
+
+    With the ICT file (:func:`ict_path`) and ``gpytoolbox``: the ICT generic
+    model decimated to ``n_faces`` triangles, a held-out actor
+    (:func:`make_varied_actor`, a capture session of 24 scans, 0.1 mm noise)
+    and its requested expressions as ``guesses.json``. Otherwise
+    :func:`write_toy_face`. Files as in :func:`write_toy_face`.
+
+    Returns
+    -------
+    (Path, str)
+        ``out`` and which face was written (``"ict"`` or ``"toy"``).
+    """
+    npz = ict_path()
+    try:
+        import gpytoolbox  # noqa: F401 - deferred: only to know whether decimation is available
+    except ImportError:
+        npz = None
+    if npz is None:
+        return write_toy_face(out), "toy"
+    model = load_ict(npz)
+    small = decimate_model(model, n_faces)
+    a = make_varied_actor(small, seed=5, setup="session", noise=0.01, n_scans=24, n_holdout=0)
+    out = Path(out)
+    (out / "generic").mkdir(parents=True, exist_ok=True)
+    (out / "scans").mkdir(exist_ok=True)
+    g = a.generic
+    mesh = Mesh(g.neutral, g.F)
+    write_mesh(out / "generic" / "neutral.obj", mesh)
+    for name, dl in zip(g.names, g.deltas):
+        write_mesh(out / "generic" / f"{name}.obj", mesh, g.neutral + dl)
+    write_mesh(out / "actor.obj", mesh, a.neutral)
+    guesses = {}
+    for j, s in enumerate(a.scans):
+        write_mesh(out / "scans" / f"scan{j:02d}.obj", mesh, s)
+        guesses[f"scan{j:02d}"] = {g.names[i]: 1.0 for i in np.nonzero(a.requested[j] > 0)[0]}
+    (out / "guesses.json").write_text(json.dumps(guesses, indent=1))
+    (out / "rigid.json").write_text(json.dumps(a.rigid.tolist()))
+    return out, "ict"

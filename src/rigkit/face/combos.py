@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from rigkit.core.errors import InputError
@@ -9,14 +11,49 @@ from rigkit.face.blendshapes import BlendshapeRig
 from rigkit.face.transfer import shape_gradients
 
 
+#: names the rig's outputs use besides its shapes (``neutral.obj``, ``rig.glb``, ``weights.json``, ``debug/``)
+RESERVED_NAMES = ("neutral", "rig", "weights", "debug")
+_PLAIN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]*")
+
+
+def check_output_names(names, what: str = "blendshape", source=None) -> None:
+    """Refuse names that cannot be written as ``<name>.obj`` inside the output folder without surprises.
+
+    A name must be plain (letters, digits, ``_ . + -``; no path separator, not
+    starting with a dot), at most 200 characters, not one of
+    :data:`RESERVED_NAMES`, and distinct from every other name even ignoring
+    case (two files on a case-insensitive file system).
+
+    Examples
+    --------
+    >>> check_output_names(["jawOpen", "smile_L"])
+    >>> check_output_names(["../../x"], "combo")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: combo name '../../x' is not a plain file name (letters, digits, _ . + - only)
+    """
+    seen = {}
+    for nm in names:
+        if not isinstance(nm, str) or not _PLAIN.fullmatch(nm) or len(nm) > 200:
+            raise InputError(f"{what} name {nm!r} is not a plain file name (letters, digits, _ . + - only)", source)
+        low = nm.lower()
+        if low in RESERVED_NAMES:
+            raise InputError(f"{what} name {nm!r} is reserved for another output ({low}.*)", source)
+        if low in seen:
+            raise InputError(f"{what} names {seen[low]!r} and {nm!r} would write the same file", source)
+        seen[low] = nm
+
+
 def check_combos(combos: dict, names, source=None) -> dict:
     """Validate a combos mapping ``{combo: [base, ...]}`` against blendshape ``names``.
 
     A base name may also be a shape that was split into ``name_L``/``name_R``.
-    Returns the mapping with lists of str.
+    Combo names must be plain output names that collide with no shape
+    (:func:`check_output_names`). Returns the mapping with lists of str.
     """
     if not isinstance(combos, dict):
         raise InputError('combos must be a JSON object {"comboName": ["shapeA", "shapeB"], ...}', source)
+    check_output_names(list(names) + list(combos), "combo", source)
     names = set(names)
     out = {}
     for c, bases in combos.items():

@@ -3,9 +3,12 @@
 Estimation stage: deformation transfer of the generic blendshapes onto the
 actor's neutral (one factorisation for all shapes), rigid alignment of every
 scan (Procrustes on the rigid mask) and initial weights (bounded QP).
-Refinement stage (EBFR), iterated: per-triangle optimal blendshape gradients
-given the weights, blendshape positions from the gradients (the same
-factorisation), new weights, new alignment; stops when the fit stops improving.
+Refinement stage, in rounds (:mod:`rigkit.face.refine`): the shapes' changes
+from the transferred ones given the weights, with a per-shape locality prior
+and a regularisation chosen by K-fold cross-validation over the scans; a shape
+is refined only if that lowers the held-out fit (or no fold can test it, see
+``FaceParams.untested_shapes``); then new weights and a new alignment. A round
+is kept only if it lowers the cross-validated held-out fit.
 """
 
 from __future__ import annotations
@@ -21,9 +24,12 @@ from rigkit.core.topology import connected_components
 from rigkit.face.align import procrustes
 from rigkit.face.blendshapes import BlendshapeRig
 from rigkit.face.combos import check_combos, corrective_gradients, expand_bases, split_asymmetric
-from rigkit.face.refine import refine_gradients
-from rigkit.face.transfer import GradientOperator, deformation_transfer, triangle_frames
+from rigkit.face.refine import cross_validate, locality_weights, refine_offsets, selected_error, shrink_to_noise
+from rigkit.face.transfer import GradientOperator, deformation_transfer
 from rigkit.face.weights import fit_weights
+
+#: vertices the cross-validation measures at most (a regular subset of those some shape may move)
+CV_VERTICES = 4000
 
 #: weight QP solvers (:func:`rigkit.face.weights.fit_weights`)
 WEIGHT_SOLVERS = ("clarabel", "lsq_linear")
@@ -36,22 +42,31 @@ class FaceParams(Params):
     Attributes
     ----------
     iterations : int
-        Refinement iterations at most (EBFR used 3).
-    beta : float
-        Weight of the pull towards the transferred prior gradients in the
-        first refinement iteration.
-    beta_final : float or None
-        Its value in the last iteration, reached geometrically (EBFR lowers
-        beta as the weights become reliable); ``None`` keeps ``beta``.
+        Refinement rounds at most (each: refine the shapes, then refit the
+        weights and the alignment); a round is kept only if it lowers the
+        cross-validated held-out fit by more than ``tolerance``.
+    beta : float or None
+        Regularisation weight of the refinement (pull towards the transferred
+        shapes). ``None`` (default): chosen per round by K-fold
+        cross-validation over the scans from ``n_betas`` values spaced
+        geometrically in ``[beta_min, beta_max]``.
+    beta_min, beta_max : float
+        Range searched for ``beta``.
+    n_betas : int
+        Values of ``beta`` tried.
+    cv_folds : int
+        Folds of the cross-validation over scans (at most the number of scans).
     kappa, theta : float
-        EBFR prior weights ``((1 + |D*|) / (kappa + |D*|))^theta`` (paper: 0.1, 2).
+        Locality prior ``((1 + r) / (kappa + r))^theta`` with ``r`` a shape's
+        offset at a vertex over its own largest offset (EBFR's prior weights,
+        made independent of the units and of each shape's size).
     sparseness : float
         L1 weight of the weight QP, relative to each blendshape's squared size.
     closeness : float
         Pull of the weights towards the user's guesses (same scale), in the
         estimation stage.
     closeness_final : float or None
-        Its value in the last iteration's weight step (geometric schedule);
+        Its value in the last round's weight step (geometric schedule);
         ``None`` keeps ``closeness``.
     refit_weights : bool
         Relaxed L1 weights: the sparseness term selects each scan's shapes,
@@ -62,7 +77,7 @@ class FaceParams(Params):
         unnamed shape means "not in this expression"). Scans without guesses
         may use every shape.
     tolerance : float
-        Stop when an iteration lowers the fit residual by less than this fraction.
+        A round must lower the cross-validated held-out residual by this fraction.
     rigid_threshold : float
         Default rigid mask (no ``rigid`` given): vertices no generic blendshape
         moves by more than this fraction of the largest offset.
@@ -72,24 +87,30 @@ class FaceParams(Params):
         Half-width of the left/right falloff, as a fraction of the generic
         neutral's width (x extent).
     chunk : int
-        Triangles per stacked per-face solve.
+        Vertices per stacked per-vertex solve.
     weight_solver : str
         ``clarabel`` (any terms) or ``lsq_linear`` (no sparseness).
 
     Examples
     --------
     >>> p = FaceParams(iterations=2)
-    >>> p.iterations, p.replace(beta=0.1).beta, p.schedule("beta", 1)
-    (2, 0.1, 0.5)
+    >>> p.iterations, p.replace(beta=0.1).beta_grid().tolist(), len(p.beta_grid())
+    (2, [0.1], 13)
     >>> FaceParams(kappa=0)
     Traceback (most recent call last):
     ...
     rigkit.core.params.ParamError: kappa: must be > 0, got 0
     """
 
-    iterations: int = 3
-    beta: float = 0.5
-    beta_final: float | None = 0.005
+    iterations: int = 2
+    beta: float | None = None
+    beta_min: float = 1e-3
+    beta_max: float = 10.0
+    n_betas: int = 13
+    cv_folds: int = 4
+    untested_shapes: str = "refine"
+    beta_untested: float = 0.1
+    noise_shrink: float = 1.0
     kappa: float = 0.1
     theta: float = 2.0
     sparseness: float = 0.1
@@ -101,21 +122,27 @@ class FaceParams(Params):
     rigid_threshold: float = 0.02
     split_asymmetric: bool = False
     split_width: float = 0.05
-    chunk: int = 512
+    chunk: int = 2048
     weight_solver: str = "clarabel"
 
     def validate(self) -> None:
         check_number("iterations", self.iterations, lo=0, integer=True)
-        check_number("beta", self.beta, lo=0, lo_open=True)
-        if self.beta_final is not None:
-            check_number("beta_final", self.beta_final, lo=0, lo_open=True)
+        if self.beta is not None:
+            check_number("beta", self.beta, lo=0, lo_open=True)
+        check_number("beta_min", self.beta_min, lo=0, lo_open=True)
+        check_number("beta_max", self.beta_max, lo=self.beta_min)
+        check_number("n_betas", self.n_betas, lo=1, hi=100, integer=True)
+        check_number("cv_folds", self.cv_folds, lo=2, hi=100, integer=True)
+        check_choice("untested_shapes", self.untested_shapes, ("refine", "keep"))
+        check_number("beta_untested", self.beta_untested, lo=0, lo_open=True)
+        check_number("noise_shrink", self.noise_shrink, lo=0)
         check_number("kappa", self.kappa, lo=0, lo_open=True)
-        check_number("theta", self.theta, lo=0)
+        check_number("theta", self.theta, lo=0, hi=100)
         check_number("sparseness", self.sparseness, lo=0)
         check_number("closeness", self.closeness, lo=0)
         if self.closeness_final is not None:
             check_number("closeness_final", self.closeness_final, lo=0)
-        check_number("tolerance", self.tolerance, lo=0)
+        check_number("tolerance", self.tolerance, lo=0, hi=1)
         check_number("rigid_threshold", self.rigid_threshold, lo=0)
         check_number("split_width", self.split_width, lo=0)
         check_number("chunk", self.chunk, lo=1, integer=True)
@@ -124,19 +151,18 @@ class FaceParams(Params):
             raise ParamError("weight_solver", f"lsq_linear cannot take a sparseness term (sparseness = "
                              f"{self.sparseness:g}); set sparseness = 0 or use clarabel")
 
-    def schedule(self, name: str, step: int) -> float:
-        """Value of ``name`` (``beta`` or ``closeness``) at a step: geometric from its first to its final value.
+    def beta_grid(self) -> np.ndarray:
+        """The values of ``beta`` cross-validation chooses from (``[beta]`` when it is set)."""
+        if self.beta is not None:
+            return np.array([float(self.beta)])
+        return np.geomspace(self.beta_min, self.beta_max, self.n_betas)
 
-        ``beta`` steps are the iterations ``1..iterations``; ``closeness`` steps
-        are the weight fits ``0..iterations`` (0: the estimation stage).
-        """
+    def schedule(self, name: str, step: int) -> float:
+        """Value of ``closeness`` at a weight fit ``0..iterations`` (0: the estimation stage): geometric."""
         first, last = getattr(self, name), getattr(self, name + "_final")
         if last is None or first == last:
             return float(first)
-        if name == "beta":  # iterations 1..n; the last one always uses the final value
-            f = 1.0 if self.iterations <= 1 else (step - 1) / (self.iterations - 1)
-        else:  # weight fits 0..n
-            f = 1.0 if self.iterations <= 0 else step / self.iterations
+        f = 1.0 if self.iterations <= 0 else step / self.iterations
         f = min(max(f, 0.0), 1.0)
         if first <= 0 or last <= 0:
             return float(first + (last - first) * f)
@@ -168,6 +194,11 @@ class FaceResult:
         Final RMS residual per scan.
     times : dict
         Seconds per stage.
+    cv, cv_log : dict, list of dict
+        The cross-validation of the kept round and of every round: ``beta``,
+        held-out squared residuals (``heldout_sq``; ``heldout_sq_transfer``
+        for the transferred shapes), per-shape ``gains``, the ``selected``
+        (refined) and ``untested`` shapes; :meth:`refinement_dict` summarises them.
     """
 
     rig: BlendshapeRig
@@ -184,6 +215,8 @@ class FaceResult:
     iterations_run: int = 0
     best_iteration: int = 0
     params: FaceParams = field(default_factory=FaceParams)
+    cv: dict | None = None
+    cv_log: list = field(default_factory=list)
 
     def to_dict(self) -> dict:
         diag = float(np.linalg.norm(self.rig.neutral.max(0) - self.rig.neutral.min(0)))
@@ -199,7 +232,40 @@ class FaceResult:
             "fit_residual_relative": [r / diag for r in self.residuals],
             "scan_residual_rms": dict(zip(self.scan_names, self.scan_residuals.tolist())),
             "params": self.params.to_dict(),
+            "refinement": self.refinement_dict(),
         }
+
+    def refinement_dict(self) -> dict:
+        """What the cross-validation chose: beta per round, which shapes were refined, the held-out gain."""
+        names = list(self.rig.names)
+        rounds = []
+        # held-out fits are relative to the transferred rig's, with the estimation stage's weights (round 1)
+        base = float(self.cv_log[0]["heldout_sq_transfer"]) if self.cv_log else 1.0
+        base = base or 1.0
+        for c in self.cv_log:
+            rounds.append({
+                "untested": int(np.sum(c["untested"])),
+                "round": c["iteration"],
+                "beta": c["beta"],
+                "heldout_fit_vs_transfer": float(np.sqrt(c["heldout_sq"] / base)),
+                "n_refined": int(np.sum(c["selected"])),
+                "cv_error_by_beta": {f"{b:.3g}": float(np.sqrt(e / base)) for b, e in zip(c["betas"], c["errors"])},
+            })
+        # beta: chosen by the cross-validation for the shapes it could test; the untested ones use beta_untested
+        out = {"rounds": rounds, "kept_round": self.best_iteration, "beta_untested": self.params.beta_untested}
+        c = self.cv
+        if c is None:
+            out.update(refined=[], untested=[], heldout_fit_vs_transfer=1.0, beta=None, shape_gain={})
+            return out
+        out.update(
+            beta=c["beta"],
+            refined=[nm for nm, sel in zip(names, c["selected"]) if sel],
+            untested=[nm for nm, u, sel in zip(names, c["untested"], c["selected"]) if u and sel],
+            heldout_fit_vs_transfer=float(np.sqrt(c["heldout_sq"] / base)),
+            # per shape: the fraction of the transferred rig's held-out squared residual that refining it removes
+            shape_gain={nm: float(g / base) for nm, g in zip(names, c["gains"]) if g != 0},
+        )
+        return out
 
     def weights_dict(self) -> dict:
         """Per scan: weights by blendshape name and the rigid transform (``v -> R v + t`` into the rig)."""
@@ -372,9 +438,7 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
                 free[names.index(nm)] = False
         fixed = default_anchors(generic) if stationary is None else _index_set(stationary, n, "stationary mask")
         op = GradientOperator(N, generic.F, fixed=fixed)
-        Xstar, _ = deformation_transfer(generic.neutral, generic.deltas, N, generic.F, operator=op, full=True)
-        prior = Xstar[:, :n].copy()
-        Dstar = op.apply(Xstar)
+        prior, _ = deformation_transfer(generic.neutral, generic.deltas, N, generic.F, operator=op)
         if combos:
             Gc = corrective_gradients(base_generic, combos, combo_shapes)
             corrective, _ = deformation_transfer(generic.neutral, None, N, generic.F, operator=op,
@@ -391,12 +455,18 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         elif isinstance(weights_init, dict):
             guesses = guesses_array(weights_init, scan_names, names)
         else:
-            guesses = np.asarray(weights_init, dtype=np.float64)
+            try:
+                guesses = np.asarray(weights_init, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise InputError('weights-init must be {"scan": {"shape": weight}} or an (s, k) array') from None
+            if guesses.shape != (len(S), k):
+                raise InputError(f"weights-init array must be ({len(S)}, {k}), got {guesses.shape}")
+            if (np.isfinite(guesses) & ((guesses < 0) | (guesses > 1))).any() or np.isinf(guesses).any():
+                raise InputError("weights-init weights must be in [0, 1] (NaN: no guess)")
         support = None
         if guesses is not None and params.exclusive_guesses:
             support = np.isfinite(guesses)
             support[~support.any(axis=1)] = True
-        Fraw = triangle_frames(S, generic.F) @ op.Q  # scan gradients before alignment (+ identity)
         R, t, _ = procrustes(S[:, rig_idx], np.broadcast_to(N[rig_idx], (len(S), len(rig_idx), 3)).copy())
         aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
         W = fit_weights(prior, aligned - N, params.sparseness, params.schedule("closeness", 0), guesses,
@@ -408,37 +478,69 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         return float(np.sqrt(np.mean(r ** 2)))
 
     residuals = [total(res)]
-    best = dict(deltas=prior, W=W, R=R, t=t, res=res, it=0)
-    deltas = prior
+    best = dict(deltas=prior, W=W, R=R, t=t, res=res, it=0, cv=None)
+    with st.stage("refine"):
+        # the locality prior: each shape may change where it moves (relative to its own size), not where
+        # it is still; never at a stationary vertex or for a kept shape
+        lam = locality_weights(prior, params.kappa, params.theta)
+        lam[~free] = np.inf
+        lam[:, fixed] = np.inf
+        # nor on the rigid mask: the scans are aligned there, and a shape free to change there could trade its
+        # change for a head rotation (the alignment and the shapes would drift together)
+        lam[:, rig_idx] = np.inf
+        betas = params.beta_grid()
+        # the cross-validation measures at most CV_VERTICES vertices where some shape may change (a stride)
+        movable = np.nonzero(np.isfinite(lam).any(axis=0))[0]
+        cv_vertices = movable[:: max(1, -(-len(movable) // CV_VERTICES))]
+    cv_log = []
     it_run = 0
-    eye = np.eye(3)
+    Y = aligned - N
+    res_rigid = (aligned - pred)[:, rig_idx]
     for it in range(1, params.iterations + 1):
         st.report(f"refine {it}/{params.iterations}")
-        with st.stage("refine gradients"):
-            G = R[:, None] @ Fraw - eye
-            D = refine_gradients(W, G, Dstar, params.schedule("beta", it), params.kappa, params.theta, free=free,
-                                 chunk=params.chunk)
-        with st.stage("positions"):
-            deltas = op.solve(D)
-            deltas[~free] = prior[~free]
+        with st.stage("refine"):
+            Rs = Y - np.tensordot(W, prior, axes=(1, 0))  # the scans' residuals under the transferred shapes
+            cv = cross_validate(W, Rs, lam, betas, params.cv_folds, chunk=params.chunk, vertices=cv_vertices)
+            # refined: the shapes whose refinement lowers the held-out fit; with untested_shapes = "refine" also
+            # those the folds cannot test (used in one scan only), at beta_untested
+            used = (np.abs(W) > 0).any(axis=0) & free
+            selected = cv["gains"] > 0
+            if params.untested_shapes == "refine":
+                selected |= used & (cv["gains"] == 0)
+            err = selected_error(W, Rs[:, cv_vertices], cv["fold_updates"], selected)
+            if not err <= cv["baseline"]:  # the tested shapes together must not fit the held-out scans worse
+                selected &= cv["gains"] == 0
+                err = cv["baseline"]
+            untested = used & (cv["gains"] == 0)
+            # the untested shapes at beta_untested, the others at the cross-validated beta: one solve, beta per
+            # shape carried by the locality weights
+            scale = np.where(untested, params.beta_untested / cv["beta"], 1.0)
+            x, e0 = refine_offsets(W, Rs, lam * scale[:, None], cv["beta"], chunk=params.chunk, noise_energy=True)
+            # the measurement noise, from the scans' residuals on the rigid vertices (no shape moves them)
+            noise_var = float(np.mean(res_rigid ** 2))
+            x = shrink_to_noise(x, e0, params.noise_shrink * noise_var)
+            deltas = prior + x * selected[:, None, None]
         with st.stage("align+weights"):
-            W = fit_weights(deltas, aligned - N, params.sparseness, params.schedule("closeness", it), guesses,
+            W = fit_weights(deltas, Y, params.sparseness, params.schedule("closeness", it), guesses,
                             solver=params.weight_solver, refit=params.refit_weights, support=support)
             pred = N + np.tensordot(W, deltas, axes=(1, 0))
             R, t, _ = procrustes(S[:, rig_idx], np.ascontiguousarray(pred[:, rig_idx]))
             aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
+            Y = aligned - N
             res = scan_residuals(aligned, pred)
+            res_rigid = (aligned - pred)[:, rig_idx]
         it_run = it
         residuals.append(total(res))
+        cv_log.append(dict(iteration=it, beta=cv["beta"], heldout_sq=err, heldout_sq_transfer=cv["baseline"],
+                           gains=cv["gains"], selected=selected, untested=untested, betas=cv["betas"], errors=cv["errors"]))
         if on_iteration is not None:
             on_iteration(it, deltas, W)
-        improved = residuals[-1] < total(best["res"])
-        if improved:
-            prev = total(best["res"])
-            best = dict(deltas=deltas, W=W, R=R, t=t, res=res, it=it)
-            if residuals[-1] > prev * (1.0 - params.tolerance):
-                break
+        prev = best["cv"]["heldout_sq"] if best["cv"] is not None else np.inf
+        if err < prev * (1.0 - params.tolerance) or (best["cv"] is None and selected.any()):
+            best = dict(deltas=deltas, W=W, R=R, t=t, res=res, it=it, cv=cv_log[-1])
         else:
+            break
+        if not selected.any():
             break
 
     deltas = best["deltas"]
@@ -449,4 +551,4 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
     return FaceResult(rig=rig, prior_deltas=prior, combo_names=list(combos), combo_deltas=cd, scan_names=scan_names,
                       weights=best["W"], rotations=best["R"], translations=best["t"], residuals=residuals,
                       scan_residuals=best["res"], times=st.timings, iterations_run=it_run,
-                      best_iteration=best["it"], params=params)
+                      best_iteration=best["it"], params=params, cv=best["cv"], cv_log=cv_log)

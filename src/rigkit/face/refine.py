@@ -1,17 +1,19 @@
-"""Gradient-space refinement of blendshapes from weighted scans (Example-Based Facial Rigging).
+"""Refinement of blendshapes from weighted scans: a per-vertex locality prior, cross-validated, never worse.
 
-Li, Weise and Pauly (2010) fit, per triangle, the deformation gradients of all
-blendshapes at once to the gradients of the scans given their weights, with a
-pull towards the prior (transferred) gradients:
+Given the scans' weights ``a_ji`` and their residuals ``R_j`` under the
+transferred (prior) shapes, every shape's change ``x_i`` from its prior solves,
+per vertex,
 
-``min_{D_1..D_k}  sum_j ||G_j - sum_i a_ji D_i||_F^2 + beta sum_i w_i ||D_i - D*_i||_F^2``,
-``w_i = ((1 + ||D*_i||_F) / (kappa + ||D*_i||_F))^theta``,
+``min_x  sum_j ||R_jv - sum_i a_ji x_iv||^2 + beta sum_i lam_iv ||x_iv||^2``,
+``lam_iv = ((1 + r_iv) / (kappa + r_iv))^theta``,  ``r_iv = |T_iv| / max_u |T_iu|``,
 
-so shapes are held near the prior where the prior barely deforms the triangle
-(``w`` large) and free to follow the data where it does. ``D`` are *delta*
-gradients (gradient minus identity); ``G_j`` the delta gradients of scan ``j``.
-Each triangle is a ``k x k`` linear system with 9 right-hand sides (one per
-gradient entry); all triangles are solved together in stacked batches.
+so a shape changes where it moves (relative to its own largest offset: the
+prior does not depend on the units or the shape's size, unlike EBFR's absolute
+gradient norms) and stays put where it is still. ``beta`` is chosen by K-fold
+cross-validation over the scans (:func:`cross_validate`), which also says, per
+shape, whether refining it lowers the held-out fit; updates no larger than
+the measurement noise would give are shrunk away (:func:`shrink_to_noise`).
+Every vertex is an ``s x s`` system (push-through identity), stacked in batches.
 """
 
 from __future__ import annotations
@@ -19,81 +21,191 @@ from __future__ import annotations
 import numpy as np
 
 
-def prior_weights(Dstar, kappa: float, theta: float) -> np.ndarray:
-    """EBFR prior weights ``((1 + |D*|) / (kappa + |D*|))^theta`` per shape and triangle, (k, m)."""
-    nrm = np.linalg.norm(np.asarray(Dstar).reshape(*np.shape(Dstar)[:2], 9), axis=2)
-    return ((1.0 + nrm) / (kappa + nrm)) ** theta
+def locality_weights(T, kappa: float = 0.1, theta: float = 2.0) -> np.ndarray:
+    """Per-shape normalised locality ``((1 + r) / (kappa + r))^theta``, ``r = |T_iv| / max_v |T_iv|``, (k, n).
+
+    EBFR's prior weights with each shape's offsets measured against that
+    shape's own largest offset, so the weights do not depend on the model's
+    units or on how large a shape is: 1/kappa^theta where the shape does not
+    move, ``(2 / (1 + kappa))^theta`` where it moves most.
+
+    Examples
+    --------
+    >>> T = np.zeros((1, 3, 3)); T[0, 1, 0] = 5.0; T[0, 2, 0] = 2.5
+    >>> np.round(locality_weights(T), 2)
+    array([[100.  ,   3.31,   6.25]])
+    >>> bool(np.allclose(locality_weights(1000 * T), locality_weights(T)))
+    True
+    """
+    nrm = np.linalg.norm(np.asarray(T, dtype=np.float64), axis=2)  # (k, n)
+    top = nrm.max(axis=1, keepdims=True)
+    r = nrm / np.where(top > 0, top, 1.0)
+    return ((1.0 + r) / (kappa + r)) ** theta
 
 
-def refine_gradients(weights, G, Dstar, beta: float = 0.5, kappa: float = 0.1, theta: float = 2.0,
-                     free=None, chunk: int = 512) -> np.ndarray:
-    """Per-triangle optimal blendshape gradients given scan weights.
+def refine_offsets(weights, R, lam, beta: float, chunk: int = 2048, noise_energy: bool = False):
+    """Per-vertex ridge update of all blendshapes from scan residuals, pulled towards zero by a locality prior.
+
+    Solves, for every vertex ``v`` independently,
+
+    ``min_x sum_j ||R_jv - sum_i a_ji x_iv||^2 + beta sum_i lam_iv ||x_iv||^2``
+
+    (``x`` the change of each shape from its prior, ``R_j`` scan ``j``'s
+    residual under the prior shapes), through the push-through identity
+    ``x_v = L_v A^T (beta I + A L_v A^T)^-1 R_v`` with ``L_v = diag(1 / lam_v)``:
+    one ``s x s`` system per vertex.
 
     Parameters
     ----------
     weights : (s, k) float array
-        Blendshape weights ``a_ji`` of each scan.
-    G : (s, m, 3, 3) float array
-        Delta gradients of the (aligned) scans.
-    Dstar : (k, m, 3, 3) float array
-        Prior delta gradients (the transferred blendshapes).
-    beta, kappa, theta : float
-        Regularisation weight and EBFR prior-weight constants.
-    free : (k,) bool array, optional
-        Shapes to optimise (default all); the others keep ``Dstar`` and their
-        contribution is moved to the right-hand side.
+        Blendshape weights ``a_ji`` of the scans.
+    R : (s, n, 3) float array
+        Residuals of the scans under the prior shapes.
+    lam : (k, n) float array
+        Locality weights (``inf``: the shape may not change at that vertex).
+    beta : float
+        Regularisation weight (> 0).
     chunk : int
-        Triangles per stacked solve (memory ``chunk * k^2`` floats).
+        Vertices per stacked solve.
+
+    noise_energy : bool
+        Also return, per shape, the expected ``||x_i||^2`` when the residuals
+        are pure noise of unit variance per coordinate (the trace of the
+        update's noise covariance), for :func:`shrink_to_noise`.
 
     Returns
     -------
-    D : (k, m, 3, 3) float array
-        Refined delta gradients (equal to ``Dstar`` for shapes not free).
+    x : (k, n, 3) float array
+        Zero for a shape no scan uses and wherever ``lam`` is infinite.
+    e0 : (k,) float array
+        Only with ``noise_energy``.
 
-    Notes
-    -----
-    When there are fewer scans than free shapes the ``k x k`` systems
-    ``(a^T a + beta diag(w_t))`` are solved through the Woodbury identity with
-    ``s x s`` systems instead, which gives the same result for fewer flops.
+    Examples
+    --------
+    >>> A = np.array([[1.0, 0.0], [0.5, 0.5]])
+    >>> R = np.einsum("jk,knc->jnc", A, np.ones((2, 4, 3)))
+    >>> x = refine_offsets(A, R, np.ones((2, 4)), beta=1e-9)
+    >>> bool(np.allclose(x, 1.0))
+    True
+    >>> A[:, 1] = 0.0  # no scan uses shape 1: it does not change
+    >>> float(np.abs(refine_offsets(A, R, np.ones((2, 4)), 0.1)[1]).max())
+    0.0
     """
     A = np.asarray(weights, dtype=np.float64)
+    R = np.asarray(R, dtype=np.float64)
     s, k = A.shape
-    Dstar = np.asarray(Dstar, dtype=np.float64)
-    m = Dstar.shape[1]
-    free = np.ones(k, bool) if free is None else np.asarray(free, bool)
-    D = Dstar.copy()
-    fi = np.nonzero(free)[0]
-    if len(fi) == 0 or s == 0:
-        return D
-    Gm = np.asarray(G, dtype=np.float64).reshape(s, m, 9)
-    fixed = np.nonzero(~free)[0]
-    Ds9 = Dstar.reshape(k, m, 9)
-    if len(fixed):
-        Gm = Gm - np.einsum("jk,kmc->jmc", A[:, fixed], Ds9[fixed])
-    Af = A[:, fi]  # (s, kf)
-    kf = len(fi)
-    W = beta * prior_weights(Dstar[fi], kappa, theta)  # (kf, m)
-    P = Af.T @ Af  # (kf, kf)
-    X = np.empty((kf, m, 9))
-    woodbury = s < kf
-    Gt = np.transpose(Gm, (1, 0, 2))  # (m, s, 9)
-    Dt = np.transpose(Ds9[fi], (1, 0, 2))  # (m, kf, 9)
-    for a in range(0, m, chunk):
-        b = min(m, a + chunk)
-        w = W[:, a:b].T  # (c, kf)
-        # right-hand sides: a^T G_t + w_t D*_t, (c, kf, 9)
-        rhs = Af.T @ Gt[a:b] + w[:, :, None] * Dt[a:b]
-        if woodbury:
-            # (diag(w) + a^T a)^-1 r = y - winv * a^T (I + a winv a^T)^-1 a y,  y = winv * r
-            winv = 1.0 / w  # (c, kf)
-            y = winv[:, :, None] * rhs
-            S = (Af[None] * winv[:, None, :]) @ Af.T  # (c, s, s)
-            S[:, np.arange(s), np.arange(s)] += 1.0
-            z = np.linalg.solve(S, Af @ y)
-            X[:, a:b] = np.transpose(y - winv[:, :, None] * (Af.T @ z), (1, 0, 2))
-        else:
-            M = np.broadcast_to(P, (b - a, kf, kf)).copy()
-            M[:, np.arange(kf), np.arange(kf)] += w
-            X[:, a:b] = np.transpose(np.linalg.solve(M, rhs), (1, 0, 2))
-    D[fi] = X.reshape(kf, m, 3, 3)
-    return D
+    n = R.shape[1]
+    Linv = 1.0 / np.asarray(lam, dtype=np.float64)  # (k, n); 0 where lam is inf
+    X = np.zeros((k, n, 3))
+    e0 = np.zeros(k)
+    Rt = np.transpose(R, (1, 0, 2))  # (n, s, 3)
+    for a in range(0, n, chunk):
+        b = min(n, a + chunk)
+        Li = Linv[:, a:b].T  # (c, k)
+        S = (A[None] * Li[:, None, :]) @ A.T  # (c, s, s)
+        S[:, np.arange(s), np.arange(s)] += beta
+        if noise_energy:  # the map R_v -> x_v is L A^T S^-1; its squared Frobenius norm per shape is e0
+            Si = np.linalg.inv(S)  # (c, s, s), symmetric
+            X[:, a:b] = np.transpose(Li[:, :, None] * (A.T @ (Si @ Rt[a:b])), (1, 0, 2))
+            SA = Si @ A  # (c, s, k)
+            e0 += 3.0 * np.einsum("ck,csk->k", Li ** 2, SA * SA)
+            continue
+        z = np.linalg.solve(S, Rt[a:b])  # (c, s, 3)
+        X[:, a:b] = np.transpose(Li[:, :, None] * (A.T @ z), (1, 0, 2))
+    return (X, e0) if noise_energy else X
+
+
+def shrink_to_noise(x, e0, noise_var: float) -> np.ndarray:
+    """Positive-part James-Stein shrinkage of each shape's update against the energy noise alone would give.
+
+    ``x_i <- x_i max(0, 1 - noise_var e0_i / ||x_i||^2)``: an update no larger
+    than what noise of variance ``noise_var`` would produce through the same
+    solve vanishes; a large one is barely changed.
+
+    Examples
+    --------
+    >>> x = np.ones((2, 4, 3)); x[1] *= 0.1
+    >>> y = shrink_to_noise(x, np.array([12.0, 12.0]), 0.1)
+    >>> float(y[0, 0, 0]), float(y[1, 0, 0])
+    (0.9, 0.0)
+    """
+    x = np.asarray(x, dtype=np.float64)
+    nrm = np.einsum("knc,knc->k", x, x)
+    f = np.clip(1.0 - noise_var * np.asarray(e0) / np.maximum(nrm, 1e-300), 0.0, 1.0)
+    return x * f[:, None, None]
+
+
+def scan_folds(s: int, n_folds: int) -> list[np.ndarray]:
+    """``n_folds`` interleaved folds of ``s`` scans (scan ``j`` in fold ``j % n_folds``): held-out index arrays."""
+    n_folds = max(2, min(int(n_folds), s))
+    return [np.arange(f, s, n_folds) for f in range(n_folds)]
+
+
+def cross_validate(weights, R, lam, betas, n_folds: int = 4, chunk: int = 2048, vertices=None) -> dict:
+    """K-fold cross-validation over scans of :func:`refine_offsets`: the held-out fit per ``beta`` and per shape.
+
+    For each fold the shapes are refined on the other scans and the held-out
+    scans' residuals ``R_h - A_h x`` are measured, with their weights fixed.
+    All ``betas`` cost one eigendecomposition per vertex and fold:
+    ``(beta I + A L A^T)^-1 = U diag(1 / (beta + e)) U^T``. With ``vertices``
+    (an index array) only those vertices are measured (the problem is
+    separable per vertex, so a subset gives an unbiased estimate for less work).
+
+    Returns
+    -------
+    dict
+        ``betas``; ``errors`` (b,) held-out squared residual per beta;
+        ``baseline`` the held-out squared residual of the prior (no change);
+        ``beta`` the best beta; ``gains`` (k,) how much refining each shape
+        (alone, the others refined) lowers the held-out squared residual at
+        that beta, summed over the folds (> 0: refining it helps);
+        ``fold_updates`` the folds' updates at the best beta (on ``vertices``
+        if given: use :func:`selected_error` with ``R[:, vertices]``).
+    """
+    A = np.asarray(weights, dtype=np.float64)
+    R = np.asarray(R, dtype=np.float64)
+    lam = np.asarray(lam, dtype=np.float64)
+    if vertices is not None:
+        R, lam = R[:, vertices], lam[:, vertices]
+    betas = np.asarray(betas, dtype=np.float64)
+    s, k = A.shape
+    n = R.shape[1]
+    Linv = 1.0 / lam
+    folds = scan_folds(s, n_folds)
+    errors = np.zeros(len(betas))
+    baseline = float(np.sum(R ** 2))
+    Rt = np.transpose(R, (1, 0, 2))
+    for ho in folds:
+        tr = np.setdiff1d(np.arange(s), ho)
+        At, Ah = A[tr], A[ho]
+        for a in range(0, n, chunk):
+            b = min(n, a + chunk)
+            Li = Linv[:, a:b].T  # (c, k)
+            ALi = At[None] * Li[:, None, :]  # (c, st, k)
+            e, U = np.linalg.eigh(ALi @ At.T)  # (c, st), (c, st, st)
+            H = (Ah[None] * Li[:, None, :]) @ At.T  # (c, sh, st)
+            HU = H @ U
+            UR = np.transpose(U, (0, 2, 1)) @ Rt[a:b][:, tr]  # (c, st, 3)
+            Rh = Rt[a:b][:, ho]  # (c, sh, 3)
+            for q, beta in enumerate(betas):
+                pred = HU @ (UR / (beta + e)[:, :, None])
+                errors[q] += float(np.sum((Rh - pred) ** 2))
+    best = int(np.argmin(errors))
+    gains = np.zeros(k)
+    updates = []
+    for ho in folds:
+        tr = np.setdiff1d(np.arange(s), ho)
+        x = refine_offsets(A[tr], R[tr], lam, betas[best], chunk)
+        r = R[ho] - np.einsum("jk,knc->jnc", A[ho], x)
+        # the held-out error with shape i back at the prior minus the error with it refined
+        gains += 2 * np.einsum("jk,jnc,knc->k", A[ho], r, x) + (A[ho] ** 2).sum(0) * np.einsum("knc,knc->k", x, x)
+        updates.append((ho, x))
+    return dict(betas=betas, errors=errors, baseline=baseline, beta=float(betas[best]), gains=gains,
+                fold_updates=updates)
+
+
+def selected_error(weights, R, fold_updates, selected) -> float:
+    """Held-out squared residual of the folds' updates with only the ``selected`` shapes (bool (k,)) refined."""
+    A = np.asarray(weights, dtype=np.float64)
+    sel = np.asarray(selected, dtype=np.float64)
+    return float(sum(np.sum((R[ho] - np.einsum("jk,knc->jnc", A[ho] * sel, x)) ** 2) for ho, x in fold_updates))

@@ -10,7 +10,8 @@ optionally
   ``extras.tail`` (``[x, y, z]`` in the node's local frame, so leaf bones keep
   their tips); inverse bind matrices (pure translations by ``-head``);
   ``JOINTS_0`` / ``WEIGHTS_0`` with the 4 strongest influences per vertex
-  renormalised to sum 1;
+  renormalised to sum 1 (``max_influences=K``: the K strongest, four per
+  ``JOINTS_n`` / ``WEIGHTS_n`` set);
 * **morph targets**: ``POSITION`` deltas per target, names in
   ``mesh.extras.targetNames``, default weights 0.
 
@@ -46,7 +47,7 @@ from rigkit.io.text import read_bytes, source_name
 
 #: glTF ``JOINTS_n`` are unsigned bytes or shorts, so bone indices stop here.
 MAX_BONES = 65535
-#: Influences per vertex written to ``JOINTS_0`` / ``WEIGHTS_0``.
+#: Influences per vertex written by default (one ``JOINTS_0`` / ``WEIGHTS_0`` set).
 MAX_INFLUENCES = 4
 
 _GLB_MAGIC = b"glTF"
@@ -207,7 +208,7 @@ def _check_skeleton_tree(tree, source) -> None:
 
 
 def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, morph_deltas=None,
-              morph_names=None, name: str = "rigkit") -> None:
+              morph_names=None, name: str = "rigkit", max_influences: int = MAX_INFLUENCES) -> None:
     """Write ``mesh`` as a binary glTF 2.0 file, optionally skinned and with morph targets.
 
     Parameters
@@ -224,10 +225,10 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
         ``skeleton.tree.BE``, parented by ``skeleton.tree.P`` under one scene
         root node named ``name``; rest rotations are identity.
     W : (n, b) array, optional
-        Skinning weights, one column per bone. The 4 strongest influences
-        per vertex are kept and renormalised to sum 1; vertices whose
-        weights are all zero (or negative) are bound fully to their nearest
-        bone.
+        Skinning weights, one column per bone. The ``max_influences``
+        strongest influences per vertex are kept and renormalised to sum 1;
+        vertices whose weights are all zero (or negative) are bound fully to
+        their nearest bone.
     morph_deltas : (k, n, 3) array, optional
         Per-target vertex displacements, written as float32 ``POSITION``
         morph targets with exact accessor bounds (default weights 0). A
@@ -237,6 +238,10 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
         mesh's ``extras.targetNames``.
     name : str
         Name of the glTF scene, mesh and skeleton root node.
+    max_influences : int
+        Influences per vertex (default 4, in ``JOINTS_0`` / ``WEIGHTS_0``);
+        above 4 they continue in ``JOINTS_1`` / ``WEIGHTS_1`` and so on, four
+        per set, the weights of all sets summing to 1.
 
     Raises
     ------
@@ -301,7 +306,15 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
             raise InputError("skeleton has no bones to skin to", source)
         if nb > MAX_BONES:
             raise InputError(f"skeleton has {nb} bones; glTF joints allow at most {MAX_BONES}", source)
-        joints, weights, _ = skin_influences(mesh, skeleton, W, source=f"{source} (weights)")
+        if int(max_influences) != max_influences or max_influences < 1:
+            raise InputError(f"max_influences must be a whole number of at least 1, got {max_influences}", source)
+        k = int(max_influences)
+        n_sets = -(-k // 4)
+        jk, wk, _ = skin_influences(mesh, skeleton, W, k=k, source=f"{source} (weights)")
+        # Padding up to whole sets of 4: joint 0, no weight.
+        joints = np.zeros((n, 4 * n_sets), np.int64)
+        weights = np.zeros((n, 4 * n_sets), np.float32)
+        joints[:, :k], weights[:, :k] = jk, wk
         tree = skeleton.tree
         _check_skeleton_tree(tree, source)
         heads = skeleton.C[tree.BE[:, 0]]
@@ -323,8 +336,11 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
         ibm[:, 3, :3] = -heads  # column-major storage: the translation is the 4th column
         ibm_acc = b.add(ibm.astype(np.float32).reshape(nb, 16), "MAT4")
         jdtype = np.uint8 if nb <= 256 else np.uint16
-        attrs["JOINTS_0"] = b.add(joints.astype(jdtype), "VEC4", target=g.ARRAY_BUFFER)
-        attrs["WEIGHTS_0"] = b.add(weights, "VEC4", target=g.ARRAY_BUFFER)
+        for k in range(n_sets):
+            attrs[f"JOINTS_{k}"] = b.add(np.ascontiguousarray(joints[:, 4 * k : 4 * k + 4].astype(jdtype)), "VEC4",
+                                         target=g.ARRAY_BUFFER)
+            attrs[f"WEIGHTS_{k}"] = b.add(np.ascontiguousarray(weights[:, 4 * k : 4 * k + 4]), "VEC4",
+                                          target=g.ARRAY_BUFFER)
         gltf.skins.append(g.Skin(name=f"{name}_skin", inverseBindMatrices=ibm_acc, skeleton=first - 1,
                                  joints=list(range(first, first + nb))))
         skin_index = 0

@@ -19,7 +19,7 @@ import numpy as np
 from rigkit.core.errors import InputError, with_source
 from rigkit.core.mesh import Mesh
 from rigkit.io.atomic import write_output
-from rigkit.io.text import read_bytes, read_text, source_name, source_suffix
+from rigkit.io.text import check_coordinates, read_bytes, read_text, source_name, source_suffix
 
 MESH_SUFFIXES = (".obj", ".off", ".ply", ".stl", ".mesh")
 #: the formats :func:`write_mesh` writes
@@ -50,6 +50,7 @@ def _make_mesh(V, polys, source, base: int = 1) -> Mesh:
         raise InputError("mesh has no faces", source)
     if len(V) == 0:
         raise InputError("mesh has no vertices", source)
+    check_coordinates(V, source)
     n = len(V)
     F, owner = _triangulate(polys, source)
     all_tri = all(len(p) == 3 for p in polys)
@@ -70,10 +71,14 @@ def _read_obj(src) -> Mesh:
     text = read_text(src)
     vlines, polys, seen = [], [], []
     for ln in text.splitlines():
-        if ln.startswith("v "):
+        if ln.startswith("v "):  # the common case first
             vlines.append(ln[2:])
-        elif ln.startswith("f "):
-            toks = ln[2:].split()
+            continue
+        key, _, rest = ln.strip().partition(" ") if "\t" not in ln else ln.strip().replace("\t", " ").partition(" ")
+        if key == "v":
+            vlines.append(rest)
+        elif key == "f":
+            toks = rest.split()
             try:
                 polys.append([int(t.split("/", 1)[0]) for t in toks])
             except ValueError:
@@ -138,11 +143,22 @@ def _read_off(src) -> Mesh:
     return _make_mesh(V.reshape(-1, 3), polys, path, base=0)
 
 
+def _binary_stl(data: bytes) -> bool:
+    """Whether ``data`` has the exact length a binary STL's triangle count says."""
+    return len(data) >= 84 and len(data) == 84 + 50 * int.from_bytes(data[80:84], "little")
+
+
 def _read_trimesh(src, suffix: str) -> Mesh:
     import trimesh  # deferred: trimesh takes about 0.3 s to import and only PLY/STL need it
 
     p = source_name(src)
     data = read_bytes(src)
+    if suffix == ".stl" and not _binary_stl(data):
+        # ASCII STL: give trimesh UTF-8 (a Latin-1 solid name would make it look for charset_normalizer)
+        try:
+            data.decode("utf-8")
+        except UnicodeDecodeError:
+            data = data.decode("latin-1").encode("utf-8")
     try:
         tm = trimesh.load(io.BytesIO(data), file_type=suffix[1:], process=False, force="mesh")
     except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds
@@ -150,6 +166,7 @@ def _read_trimesh(src, suffix: str) -> Mesh:
     V, F = np.asarray(tm.vertices), np.asarray(tm.faces)
     if len(F) == 0:
         raise InputError("mesh has no faces (empty or truncated file)", p)
+    check_coordinates(V, p)
     if suffix == ".stl" and np.isfinite(V).all():
         # STL is a triangle soup: merge exactly coincident corners (first-occurrence order)
         _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)

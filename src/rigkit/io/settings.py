@@ -40,7 +40,7 @@ def load_settings(path, cls):
     Raises
     ------
     InputError
-        Missing/empty file, syntax error, unknown key or value of the wrong
+        Missing file, an empty JSON file, syntax error, unknown key or value of the wrong
         type; the message names the file and lists the valid keys with their
         types.
 
@@ -67,7 +67,8 @@ def load_settings(path, cls):
     suffix = p.suffix.lower()
     if suffix not in (".toml", ".json"):
         raise InputError(f"unknown settings format {suffix!r}; use .toml or .json", p)
-    text = read_text(p)
+    # an empty file is a valid (empty) TOML document: every parameter keeps its default
+    text = "" if suffix == ".toml" and p.is_file() and p.stat().st_size == 0 else read_text(p)
     try:
         data = tomllib.loads(text) if suffix == ".toml" else json.loads(text)
     except (tomllib.TOMLDecodeError, ValueError) as exc:

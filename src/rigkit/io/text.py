@@ -18,10 +18,16 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import numpy as np
+
 from rigkit.core.errors import InputError
 
 #: Refuse files larger than this (bytes) before reading them.
 MAX_FILE_BYTES = 2 * 1024**3
+
+#: Refuse coordinates of larger magnitude: areas and normals of such a mesh overflow float64 (1e154 squared)
+#: long before this, and no real unit (millimetres across a city) needs more
+MAX_COORD = 1e12
 
 _BYTES = (bytes, bytearray, memoryview)
 
@@ -193,7 +199,10 @@ def read_bytes(src) -> bytes:
     size = p.stat().st_size
     if size > MAX_FILE_BYTES:
         raise InputError(f"file is {size / 1e9:.1f} GB, larger than the {MAX_FILE_BYTES / 1e9:.0f} GB limit", p)
-    return p.read_bytes()
+    try:
+        return p.read_bytes()
+    except OSError as exc:  # permission denied, an I/O error
+        raise InputError(f"cannot read the file ({exc.strerror or exc})", p) from None
 
 
 def read_text(src) -> str:
@@ -207,8 +216,8 @@ def read_text(src) -> str:
     -------
     str
         Decoded as UTF-8, or as Latin-1 when the data is not valid UTF-8;
-        ``\\r\\n`` and ``\\r`` line ends become ``\\n`` (as Python's text
-        files read them).
+        a leading UTF-8 byte order mark is dropped; ``\\r\\n`` and ``\\r``
+        line ends become ``\\n`` (as Python's text files read them).
 
     Raises
     ------
@@ -222,6 +231,8 @@ def read_text(src) -> str:
     ('café', 'café', 'v 0 0 0')
     >>> read_text(b"# a\\r\\nv 0 0 0\\r\\n")
     '# a\\nv 0 0 0\\n'
+    >>> read_text(b"\\xef\\xbb\\xbfv 0 0 0")
+    'v 0 0 0'
     """
     data = _read_object(src, source_name(src)) if is_file_object(src) else read_bytes(src)
     if isinstance(data, bytes):
@@ -229,6 +240,39 @@ def read_text(src) -> str:
             data = data.decode("utf-8", errors="strict")
         except UnicodeDecodeError:
             data = data.decode("latin-1")
+    if data.startswith("\ufeff"):
+        data = data[1:]
     if "\r" in data:
         data = data.replace("\r\n", "\n").replace("\r", "\n")
     return data
+
+
+def check_coordinates(X, source, what: str = "vertex"):
+    """``X`` if every finite coordinate is of magnitude at most :data:`MAX_COORD`, else :class:`InputError`.
+
+    Non-finite values are left to the caller's own check (which names them).
+
+    Parameters
+    ----------
+    X : (n, k) float array
+    source : str or path-like
+        The file, for the message.
+    what : str
+        What a row is ("vertex", "joint").
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> check_coordinates(np.array([[0.0, 1.0, 2.0]]), "a.obj").shape
+    (1, 3)
+    >>> check_coordinates(np.array([[0.0, 0.0, 0.0], [1e300, 0.0, 0.0]]), "a.obj")
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: a.obj: vertex 1 has a coordinate of magnitude 1e+300, beyond the limit of 1e+12: rescale the file
+    """
+    A = np.abs(np.where(np.isfinite(X), X, 0.0))
+    if A.size and A.max() > MAX_COORD:
+        k = int(np.argmax(A.max(axis=1)))
+        raise InputError(f"{what} {k} has a coordinate of magnitude {A[k].max():.3g}, beyond the limit of "
+                         f"{MAX_COORD:.0e}: rescale the file", source)
+    return X

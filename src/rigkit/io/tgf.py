@@ -14,7 +14,7 @@ import numpy as np
 from rigkit.core.errors import InputError
 from rigkit.core.skeleton import Skeleton
 from rigkit.io.atomic import write_output
-from rigkit.io.text import read_text, source_name
+from rigkit.io.text import check_coordinates, read_text, source_name
 
 
 def read_tgf(src) -> Skeleton:
@@ -70,6 +70,7 @@ def read_tgf(src) -> Skeleton:
     C = np.asarray(C)
     if not np.isfinite(C).all():
         raise InputError("TGF joints have NaN or infinite coordinates", path)
+    check_coordinates(C, path, "joint")
     BE = []
     for ln in lines[sep + 1 :]:
         if ln.startswith("#"):

@@ -21,7 +21,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.core.topology import is_closed_manifold
 from rigkit.skinning.heat import heat_weights
 from rigkit.sketch.chordal_axis import chordal_axis
-from rigkit.sketch.contour import parse_stroke, prepare_outline
+from rigkit.sketch.contour import parse_stroke, prepare_outline, signed_area
 from rigkit.sketch.inflate import InflateParams, inflate
 from rigkit.sketch.part import Canvas, Part, SketchParams, part_weights, view_rotation
 from rigkit.sketch.skeleton_edit import drop_idle_bones
@@ -29,6 +29,10 @@ from rigkit.sketch.skeletonize import SkeletonParams, skeleton_from_axis
 
 #: the stages of :func:`build_part`, in order (the names passed to ``progress``)
 BUILD_STAGES = ("outline", "chordal_axis", "inflate", "skeleton", "weights")
+
+#: triangles of an inflated part per square remeshing length of its outline's area (measured: 6.9 to 7.2 on the
+#: example strokes; both sides of the surface), for refusing a part over ``max_part_faces`` before building it
+FACES_PER_AREA = 7.2
 
 
 def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchParams(), source="stroke",
@@ -58,7 +62,15 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
         P = parse_stroke(stroke, source)
         k = canvas.px_scale
         spacing = params.isodistance * k
-        outline = prepare_outline(canvas.to_camera(P), spacing, source)
+        outline = prepare_outline(canvas.to_camera(P), spacing, source, max_points=params.max_outline_points)
+        edge = spacing * params.remesh_length / params.isodistance
+        faces = FACES_PER_AREA * abs(signed_area(outline.P)) / edge**2
+        if faces > params.max_part_faces:
+            raise InputError(
+                f"stroke encloses too large an area: about {faces:.0f} triangles at the remeshing length of "
+                f"{edge:g} px, more than the limit of {params.max_part_faces} (max_part_faces); draw it smaller",
+                source,
+            )
     with st.stage("chordal_axis"):
         axis = chordal_axis(outline.P, params.laplacian_iterations, params.laplacian_rate)
     with st.stage("inflate"):
@@ -124,8 +136,55 @@ def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
         raise InputError(f"vertex {k} has no positive weight (rows must have a positive sum)", f"{source} weights")
     part = Part(mesh=mesh, skeleton=skeleton, W=Wn / s)
     op = {"op": "import_rig", "V": mesh.V.tolist(), "F": mesh.F.tolist(), "C": skeleton.C.tolist(),
-          "BE": skeleton.BE.tolist(), "W": Wraw.tolist()}
+          "BE": skeleton.BE.tolist(), "W": weights_json(Wraw)}
     return part, op
+
+
+def weights_json(W: np.ndarray):
+    """Weights for a session file: rows of numbers, or ``{"shape", "rows", "cols", "values"}`` when mostly zero.
+
+    The sparse form keeps every non-zero entry exactly (it is what makes the
+    session of a large imported rig about the size of its mesh instead of
+    several times it: bone heat gives most vertices a few bones).
+
+    Examples
+    --------
+    >>> weights_json(np.array([[1.0, 0.0], [0.25, 0.75]]))
+    [[1.0, 0.0], [0.25, 0.75]]
+    >>> weights_json(np.eye(4))
+    {'shape': [4, 4], 'rows': [0, 1, 2, 3], 'cols': [0, 1, 2, 3], 'values': [1.0, 1.0, 1.0, 1.0]}
+    """
+    r, c = np.nonzero(W)
+    if 3 * len(r) >= W.size:  # dense is smaller
+        return W.tolist()
+    return {"shape": list(W.shape), "rows": r.tolist(), "cols": c.tolist(), "values": W[r, c].tolist()}
+
+
+def _sparse_weights(x) -> np.ndarray:
+    """The dense weights of a sparse ``import_rig`` ``W`` object, or :class:`InputError`."""
+    if set(x) != {"shape", "rows", "cols", "values"}:
+        raise InputError('import_rig W must be rows of numbers or {"shape", "rows", "cols", "values"}')
+    shape = x["shape"]
+    if (not isinstance(shape, list) or len(shape) != 2 or not all(isinstance(k, int) and not isinstance(k, bool)
+                                                                  and 0 < k <= 10**9 for k in shape)):
+        raise InputError("import_rig W shape must be [vertices, bones]")
+    if shape[0] * shape[1] > 10**9:
+        raise InputError(f"import_rig W of shape {shape} is too large")
+    try:
+        r = np.asarray(x["rows"], dtype=np.int64).reshape(-1)
+        c = np.asarray(x["cols"], dtype=np.int64).reshape(-1)
+        v = np.asarray(x["values"], dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError("import_rig W rows, cols and values must be lists of numbers") from None
+    if not len(r) == len(c) == len(v):
+        raise InputError("import_rig W rows, cols and values must have the same length")
+    if len(r) and (r.min() < 0 or r.max() >= shape[0] or c.min() < 0 or c.max() >= shape[1]):
+        raise InputError("import_rig W has an entry outside its shape")
+    if not np.isfinite(v).all():
+        raise InputError("import_rig W has non-finite numbers")
+    W = np.zeros(shape)
+    W[r, c] = v
+    return W
 
 
 def _array(x, name, dtype, width=None):
@@ -154,5 +213,6 @@ def import_rig_arrays(op: dict):
     F = _array(op["F"], "F", np.int64, 3)
     C = _array(op["C"], "C", np.float64, 3)
     BE = _array(op["BE"], "BE", np.int64, 2)
-    W = None if op.get("W") is None else _array(op["W"], "W", np.float64)
+    w = op.get("W")
+    W = None if w is None else _sparse_weights(w) if isinstance(w, dict) else _array(w, "W", np.float64)
     return Mesh(V, F, source="import_rig"), Skeleton(C, BE, source="import_rig"), W

@@ -17,6 +17,9 @@ from scipy.spatial import cKDTree
 from rigkit.core.errors import InputError
 from rigkit.sketch.chordal_axis import points_in_polygon
 
+#: largest stroke coordinate accepted, in canvas pixels (beyond it areas and lengths lose their precision)
+MAX_COORD = 1e6
+
 #: the gap between a stroke's ends, as a fraction of its length, above which it is "open"
 OPEN_GAP_FRACTION = 0.2
 
@@ -45,6 +48,8 @@ def parse_stroke(stroke, source="stroke", min_points: int = 3) -> np.ndarray:
         raise InputError(f"stroke must be a list of [x, y] pairs, got shape {P.shape}", source)
     if not np.isfinite(P).all():
         raise InputError("stroke has non-finite coordinates", source)
+    if len(P) and np.abs(P).max() > MAX_COORD:
+        raise InputError(f"stroke has coordinates beyond +-{MAX_COORD:g} px", source)
     if len(P):
         keep = np.ones(len(P), bool)
         keep[1:] = np.any(np.abs(np.diff(P, axis=0)) > 1e-9, axis=1)
@@ -63,23 +68,17 @@ def signed_area(P: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
-def segments_cross(P: np.ndarray) -> np.ndarray:
-    """Pairs (i, j) of non-adjacent edges of the closed polygon ``P`` that intersect.
+#: candidate segment pairs tested at once by :func:`segments_cross` (bounds its memory)
+CROSS_CHUNK = 1 << 20
 
-    Edge ``i`` joins ``P[i]`` and ``P[i+1]``. Vectorised over all pairs (the
-    polygons here have a few hundred vertices).
-    """
-    n = len(P)
-    A, B = P, np.roll(P, -1, axis=0)
-    i, j = np.triu_indices(n, k=2)
-    keep = ~((i == 0) & (j == n - 1))
-    i, j = i[keep], j[keep]
-    a, b, c, d = A[i], B[i], A[j], B[j]
 
-    def orient(p, q, r):
-        return (q[:, 0] - p[:, 0]) * (r[:, 1] - p[:, 1]) - (q[:, 1] - p[:, 1]) * (r[:, 0] - p[:, 0])
+def _orient(p, q, r):
+    return (q[:, 0] - p[:, 0]) * (r[:, 1] - p[:, 1]) - (q[:, 1] - p[:, 1]) * (r[:, 0] - p[:, 0])
 
-    o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+
+def _pairs_cross(a, b, c, d) -> np.ndarray:
+    """Whether segments ``a-b`` and ``c-d`` (rows) intersect, touching and collinear overlap included."""
+    o1, o2, o3, o4 = _orient(a, b, c), _orient(a, b, d), _orient(c, d, a), _orient(c, d, b)
     hit = (o1 * o2 <= 0) & (o3 * o4 <= 0)
     # collinear, disjoint segments satisfy the test with all zeros: check overlap
     col = (o1 == 0) & (o2 == 0)
@@ -88,7 +87,75 @@ def segments_cross(P: np.ndarray) -> np.ndarray:
         lo2, hi2 = np.minimum(c, d), np.maximum(c, d)
         overlap = np.all((lo1 <= hi2) & (lo2 <= hi1), axis=1)
         hit = np.where(col, overlap, hit)
-    return np.stack([i[hit], j[hit]], axis=1)
+    return hit
+
+
+def segments_cross(P: np.ndarray, first: bool = False) -> np.ndarray:
+    """Pairs (i, j), ``i < j``, of non-adjacent edges of the closed polygon ``P`` that intersect.
+
+    Edge ``i`` joins ``P[i]`` and ``P[i+1]``. A sort-and-sweep over the
+    edges' x-extents: only pairs whose bounding boxes overlap are tested
+    (exactly, vectorised, at most :data:`CROSS_CHUNK` at a time), so an outline
+    of ``n`` edges costs O(n log n + k) for ``k`` overlapping pairs (about
+    ``n`` for a resampled outline) instead of the n²/2 pairs of testing all.
+
+    Parameters
+    ----------
+    P : (n, 2) float array
+    first : bool
+        Stop at the first chunk with a crossing (enough to know whether there is one).
+
+    Returns
+    -------
+    (k, 2) int array, sorted by ``i`` then ``j``.
+
+    Examples
+    --------
+    >>> square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    >>> segments_cross(square).tolist()
+    []
+    >>> bowtie = np.array([[0, 0], [1, 1], [1, 0], [0, 1]], float)
+    >>> segments_cross(bowtie).tolist()
+    [[0, 2]]
+    """
+    P = np.asarray(P, dtype=np.float64)
+    n = len(P)
+    if n < 4:
+        return np.zeros((0, 2), np.int64)
+    A, B = P, np.roll(P, -1, axis=0)
+    lo, hi = np.minimum(A, B), np.maximum(A, B)
+    order = np.argsort(lo[:, 0], kind="stable")
+    xs = lo[order, 0]
+    # in sorted order, edge order[s] overlaps in x the edges order[s+1 .. end[s]-1]
+    end = np.searchsorted(xs, hi[order, 0], side="right")
+    count = np.maximum(end - np.arange(n) - 1, 0)
+    out = []
+    s0 = 0
+    csum = np.cumsum(count)
+    while s0 < n:
+        base = csum[s0 - 1] if s0 else 0
+        s1 = max(int(np.searchsorted(csum, base + CROSS_CHUNK, side="right")), s0 + 1)
+        s1 = min(s1, n)
+        cnt = count[s0:s1]
+        s = np.repeat(np.arange(s0, s1), cnt)
+        if len(s):
+            starts = np.repeat(np.cumsum(cnt) - cnt, cnt)
+            t = s + 1 + (np.arange(len(s)) - starts)
+            i, j = order[s], order[t]
+            i, j = np.minimum(i, j), np.maximum(i, j)
+            keep = (j - i >= 2) & ~((i == 0) & (j == n - 1))
+            keep &= (lo[i, 1] <= hi[j, 1]) & (lo[j, 1] <= hi[i, 1])
+            i, j = i[keep], j[keep]
+            hit = _pairs_cross(A[i], B[i], A[j], B[j])
+            if hit.any():
+                out.append(np.stack([i[hit], j[hit]], axis=1))
+                if first:
+                    break
+        s0 = s1
+    if not out:
+        return np.zeros((0, 2), np.int64)
+    pairs = np.concatenate(out)
+    return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
 
 
 def resample_closed(P: np.ndarray, spacing: float, min_points: int = 12) -> np.ndarray:
@@ -141,7 +208,7 @@ def _cross_section_regions(P: np.ndarray, close: float):
     return regions
 
 
-def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> Outline:
+def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke", max_points: int | None = None) -> Outline:
     """Turn a (y-up) stroke into a simple resampled counter-clockwise outline.
 
     Parameters
@@ -152,6 +219,9 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
         Isodistance: arc length between resampled points.
     source : str
         Name for error messages.
+    max_points : int, optional
+        Refuse (before any work) a stroke whose resampled outline would have
+        more points than this.
 
     Returns
     -------
@@ -172,6 +242,12 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke") -> O
     gap = float(np.linalg.norm(P[-1] - P[0]))
     if length <= 0:
         raise InputError("stroke has zero length", source)
+    if max_points is not None and (length + gap) / spacing > max_points:
+        raise InputError(
+            f"stroke is {length + gap:.0f} px long: {(length + gap) / spacing:.0f} outline points at the isodistance "
+            f"of {spacing:g} px, more than the limit of {max_points} (max_outline_points); draw it smaller",
+            source,
+        )
     if gap > OPEN_GAP_FRACTION * (length + gap):
         raise InputError(
             f"stroke is open: its ends are {gap:.1f} px apart ({100 * gap / (length + gap):.0f}% of its length); "

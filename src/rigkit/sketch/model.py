@@ -150,10 +150,7 @@ class RiggedModel:
 
     @staticmethod
     def _locate(kind: str, index, sizes: list, source):
-        try:
-            k = int(index)
-        except (TypeError, ValueError):
-            raise InputError(f"{kind} must be an integer, got {index!r}", source) from None
+        k = _index(index, kind, source)
         off = 0
         for i, size in enumerate(sizes):
             if off <= k < off + size:
@@ -162,17 +159,18 @@ class RiggedModel:
         raise InputError(f"{kind} {index} does not exist (the model has {off} {kind}s)", source)
 
     def _part_index(self, part, source):
-        try:
-            i = int(part)
-        except (TypeError, ValueError):
-            raise InputError(f"part must be an integer, got {part!r}", source) from None
+        i = _index(part, "part", source)
         if not 0 <= i < len(self.parts):
             raise InputError(f"part {part} does not exist (the model has {len(self.parts)} parts)", source)
         return i
 
     # --------------------------------------------------------- op plumbing
     def _commit(self, op: dict, parts: tuple, pose=None, seconds: float = 0.0):
+        if len(parts) > self.params.max_parts:
+            raise InputError(f"{op['op']} would make {len(parts)} parts, more than the limit of "
+                             f"{self.params.max_parts} (max_parts)", op["op"])
         self._undo.append((self._state, op))
+        del self._undo[: max(0, len(self._undo) - self.params.max_undo)]  # older states can no longer be undone
         self._redo.clear()
         self._state = _State(parts=tuple(parts), pose=pose)
         self._ops.append(op)
@@ -397,6 +395,13 @@ class RiggedModel:
             op["view"] = view
         self._replace_part(i, move_joint(p, j, world), op, t0)
 
+    def clear(self) -> bool:
+        """Remove every part (undoable); returns False (and records nothing) when the model is already empty."""
+        if not self.parts:
+            return False
+        self._commit({"op": "clear"}, ())
+        return True
+
     # ------------------------------------------------------------- posing
     def pose(self, rotations, method: str = "lbs", record: bool = True) -> np.ndarray:
         """Pose the model and return the posed vertices (n, 3) of the combined mesh.
@@ -439,7 +444,7 @@ class RiggedModel:
                 raise InputError("rotations must be a list of [bone, [x, y, z, w]]", "pose") from None
         for bone, q in items:
             try:
-                k = int(bone)
+                k = _index(bone, "bone", "pose")
                 qq = np.asarray(q, dtype=np.float64).reshape(1, 4)
             except (TypeError, ValueError):
                 raise InputError("rotations must be a list of [bone, [x, y, z, w]]", "pose") from None
@@ -575,6 +580,13 @@ class RiggedModel:
         }
 
 
+def _index(x, kind: str, source) -> int:
+    """A JSON integer index (not a string, a boolean or a float), or :class:`InputError`."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
+        raise InputError(f"{kind} must be an integer, got {x!r}", source)
+    return int(x)
+
+
 def _stroke_list(stroke, source):
     try:
         arr = np.asarray(stroke, dtype=np.float64)
@@ -602,4 +614,5 @@ OPERATIONS = {
     "move_joint": ({"joint", "position"}, {"view"}, lambda m, op: m.move_joint(op["joint"], op["position"], view=op.get("view"))),
     "pose": ({"rotations"}, {"method"}, lambda m, op: m.pose(op["rotations"], method=op.get("method", "lbs"))),
     "import_rig": ({"V", "F", "C", "BE"}, {"W"}, lambda m, op: m.add_rig(*import_rig_arrays(op))),
+    "clear": (set(), set(), lambda m, _op: m.clear()),
 }

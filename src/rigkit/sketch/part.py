@@ -75,6 +75,19 @@ class SketchParams(Params):
         Skeleton simplification thresholds (multiples of the local radius,
         see :mod:`rigkit.sketch.skeletonize`): ``prune`` and ``dp`` > 0,
         ``spur`` and ``contract`` >= 0.
+    max_outline_points : int
+        Most points of a resampled outline (2000, >= 12): a longer stroke is
+        refused before any work (the outline's resolution is the isodistance,
+        so this bounds the stroke's length to about 2000 isodistances).
+    max_part_faces : int
+        Most triangles of one part (100000, >= 100), estimated from the
+        outline's area before inflating (about 7 triangles per square
+        remeshing length): a larger part is refused before any work.
+    max_parts : int
+        Most parts of a model (64, >= 1).
+    max_undo : int
+        Most operations that can be undone (100, >= 1); older ones stay in the
+        operation log (and the session file) but can no longer be undone.
 
     Examples
     --------
@@ -97,6 +110,10 @@ class SketchParams(Params):
     spur: float = 2.0
     dp: float = 0.5
     contract: float = 1.0
+    max_outline_points: int = 2000
+    max_part_faces: int = 100_000
+    max_parts: int = 64
+    max_undo: int = 100
 
     def validate(self) -> None:
         check_number("isodistance", self.isodistance, lo=0, lo_open=True)
@@ -107,6 +124,10 @@ class SketchParams(Params):
         check_number("remesh_length", self.remesh_length, lo=0, lo_open=True)
         check_choice("remesher", self.remesher, REMESHERS)
         check_skeleton_thresholds(self.prune, self.spur, self.dp, self.contract)
+        check_number("max_outline_points", self.max_outline_points, lo=12, integer=True)
+        check_number("max_part_faces", self.max_part_faces, lo=100, integer=True)
+        check_number("max_parts", self.max_parts, lo=1, integer=True)
+        check_number("max_undo", self.max_undo, lo=1, integer=True)
 
 
 def check_skeleton_thresholds(prune, spur, dp, contract) -> None:
@@ -130,8 +151,14 @@ def view_rotation(view, source="view") -> np.ndarray:
     if not isinstance(view, dict):
         raise InputError("view must be an object with 'quat' or 'yaw'/'pitch'", source)
     if "quat" in view:
-        q = quat_normalize(np.asarray([view["quat"]], dtype=np.float64).reshape(1, 4), source)
-        return quat_to_matrix(q)[0]
+        try:
+            q = np.asarray(view["quat"], dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            q = np.zeros(0)
+        if q.size != 4 or not np.isfinite(q).all():
+            raise InputError("view quat must be 4 finite numbers [x, y, z, w]", source)
+        big = float(np.abs(q).max())
+        return quat_to_matrix(quat_normalize(q[None] / (big if big > 0 else 1.0), source))[0]
     try:
         yaw = np.deg2rad(float(view.get("yaw", 0.0)))
         pitch = np.deg2rad(float(view.get("pitch", 0.0)))

@@ -11,7 +11,8 @@ Format (version 1)::
         {"op": "move_joint", "joint": j, "position": [x, y] | [x, y, z], "view": {...}?},
         {"op": "pose", "rotations": [[bone, [qx, qy, qz, qw]], ...], "method": "lbs"|"dqs"?},
         {"op": "import_rig", "V": [[x, y, z], ...], "F": [[i, j, k], ...], "C": [[x, y, z], ...],
-         "BE": [[a, b], ...], "W": [[w, ...], ...]?}
+         "BE": [[a, b], ...], "W": [[w, ...], ...]?},
+        {"op": "clear"}
     ]}
 
 See docs/sketch.md for the meaning of every field. This module reads and
@@ -27,6 +28,7 @@ from pathlib import Path
 from rigkit.core.errors import InputError
 from rigkit.core.progress import Stages
 from rigkit.io.atomic import write_text_atomic
+from rigkit.io.text import read_text
 from rigkit.sketch.model import SESSION_VERSION, RiggedModel
 from rigkit.sketch.part import SketchParams
 
@@ -61,14 +63,19 @@ def parse_session(data, source="session"):
 def read_session(path) -> dict:
     """Read a session file's JSON (clear errors for unreadable or malformed files)."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise InputError(f"cannot read session file ({exc.strerror or exc})", path) from None
+    return loads_session(read_text(path), path)
+
+
+def loads_session(text: str, source="session") -> dict:
+    """Parse session JSON text; malformed or too deeply nested JSON is an :class:`InputError` naming ``source``."""
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:
-        raise InputError(f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}", path) from None
+        raise InputError(f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}", source) from None
+    except RecursionError:
+        raise InputError("JSON is nested too deeply", source) from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise InputError(f"malformed JSON ({exc})", source) from None
 
 
 def replay(data, params: SketchParams | None = None, source="session", progress=None) -> RiggedModel:

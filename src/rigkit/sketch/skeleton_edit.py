@@ -46,6 +46,8 @@ def split_bone(part: Part, b: int, t: float = 0.5) -> Part:
     """The part with bone ``b`` split at fraction ``t`` by a new joint, weights recomputed."""
     sk = part.skeleton
     a, c = sk.BE[b]
+    if min(t, 1.0 - t) * float(np.linalg.norm(sk.C[c] - sk.C[a])) < 1e-6:
+        raise InputError(f"t = {t:g} is too close to an end of the bone: a piece would have no length", "split_bone")
     new = sk.C[a] + t * (sk.C[c] - sk.C[a])
     C = np.vstack([sk.C, new])
     j = len(C) - 1

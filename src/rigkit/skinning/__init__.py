@@ -13,7 +13,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.skinning.bbw import bbw_solve, bbw_weights, tetrahedralize_with_bones
 from rigkit.skinning.deform import DEFORMERS, dqs, forward_kinematics, lbs, pose_vertices, posed_joints, read_pose
 from rigkit.skinning.heat import heat_weights
-from rigkit.skinning.result import SkinningResult, normalize_rows
+from rigkit.skinning.result import SkinningResult, limit_influences, normalize_rows
 
 #: Names accepted by :func:`compute_weights`.
 METHODS = ("bbw", "heat")
@@ -63,6 +63,7 @@ __all__ = [
     "forward_kinematics",
     "heat_weights",
     "lbs",
+    "limit_influences",
     "normalize_rows",
     "pose_vertices",
     "posed_joints",

@@ -17,6 +17,10 @@ once; the bounds are then enforced per bone by a primal-dual active-set
 method started from that solution, whose systems are factorised with CHOLMOD,
 the bones spread over worker processes. It agrees with ``igl.bbw`` to within
 4e-4 on the shared rigs and is 4-14x faster (see ``bench/skinning.py``).
+
+Neither solver's rows sum to 1 (per-bone BBW is not a partition of unity):
+step 5 is a rescaling, and ``SkinningResult.raw_partition_error`` reports how
+far the solver's own rows were from 1.
 """
 
 from __future__ import annotations
@@ -24,9 +28,12 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
+import tempfile
+import threading
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components as graph_components
 
 from rigkit.core.errors import InputError
 from rigkit.core.geometry import mean_edge_length, point_segment_distances, winding_number
@@ -36,7 +43,7 @@ from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import HAVE_CHOLMOD, factorize
-from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows
+from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
 
 #: Default TetGen radius-edge quality bound (TetGen's own default).
 TET_QUALITY = 2.0
@@ -60,6 +67,29 @@ def _quiet_stdout():
     finally:
         os.dup2(saved, fd)
         os.close(saved)
+
+
+#: TetGen runs with the process's working directory changed (see :func:`_in_scratch_dir`); one at a time.
+_CWD_LOCK = threading.Lock()
+
+
+@contextlib.contextmanager
+def _in_scratch_dir():
+    """Run with a fresh temporary working directory, removed afterwards.
+
+    TetGen writes ``tetgen-tmpfile_skipped.node`` / ``.face`` into the working
+    directory when it skips facets (e.g. on a self-intersecting surface);
+    nothing may be written outside the caller's output paths, so it runs
+    where those files are cleaned up. The working directory is
+    process-wide, hence the lock; rigkit opens no relative path meanwhile.
+    """
+    with _CWD_LOCK, tempfile.TemporaryDirectory(prefix="rigkit-tetgen-") as tmp:
+        old = os.getcwd()
+        os.chdir(tmp)
+        try:
+            yield
+        finally:
+            os.chdir(old)
 
 
 def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | None = None):
@@ -199,7 +229,7 @@ def tetrahedralize_with_bones(mesh: Mesh, skeleton: Skeleton, *, samples_per_bon
     VV = np.vstack([mesh.V, P])
     switches = "pYQ" if tet_quality is None else f"pq{float(tet_quality):g}YQ"
     try:
-        with _quiet_stdout():
+        with _quiet_stdout(), _in_scratch_dir():
             gen = tetgen.TetGen(VV, mesh.F.astype(np.int32))
             TV, TT = gen.tetrahedralize(switches=switches)[:2]
     except RuntimeError as exc:  # TetGen refuses e.g. self-intersecting surfaces
@@ -514,9 +544,15 @@ def bbw_weights(
     Returns
     -------
     SkinningResult
-        Surface weights, rows summing to 1 (within 1e-12) and values in
-        [0, 1]; ``timings`` has ``tetrahedralize`` and the solver stages;
-        ``info`` has the tet mesh size and active-set iteration counts.
+        Surface weights in [0, 1]. The solver's weights are bounded but, as
+        for ``igl.bbw``, not a partition of unity (each bone is solved on its
+        own): their rows miss 1 by up to 0.78 on the hand
+        (``raw_partition_error``); the rows are then scaled to sum 1 (within
+        1e-12). A closed part of the mesh with no bone inside is bound
+        rigidly to its nearest bone (``rigid_islands``, ``island_vertices``);
+        an inside-out mesh is used with its orientation reversed (a warning).
+        ``timings`` has ``tetrahedralize`` and the solver stages; ``info``
+        has the tet mesh size and active-set iteration counts.
 
     Raises
     ------
@@ -526,13 +562,38 @@ def bbw_weights(
     """
     check_skeleton(skeleton, "BBW")
     st = Stages(progress)
+    mesh.require_closed_manifold("BBW")
+    F, flipped = outward_faces(mesh)
+    if flipped:
+        mesh = Mesh(mesh.V, F, source=mesh.source, check_degenerate=False)
     with st.stage("tetrahedralize"):
         TV, TT, b, bc, warnings = tetrahedralize_with_bones(
             mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
         )
-    W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, workers=workers, progress=progress)
+    if flipped:
+        warnings.insert(0, "the mesh is inside out (its faces point inward); its orientation was reversed for the weights")
     n = mesh.n_vertices
-    D, _ = point_segment_distances(mesh.V, skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]])
+    A, B = skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]]
+    # Parts of the tet mesh with no constrained vertex (a closed island with no
+    # bone inside) have no BBW solution (their block of Q is singular): they
+    # are bound rigidly to their nearest bone and left out of the solve.
+    keep = tet_components_with(TT, len(TV), b)
+    island, island_bone, n_islands = rigid_islands(mesh.F, n, keep[:n], mesh.V, A, B)
+    if n_islands:
+        warnings.append(
+            f"{n_islands} closed part(s) of the mesh ({int(island.sum())} vertices) contain no bone; "
+            "each is bound rigidly to its nearest bone"
+        )
+        remap = np.cumsum(keep) - 1
+        Wk, stats = bbw_solve(TV[keep], remap[TT[keep[TT].all(axis=1)]], remap[b], bc, tol=tol, max_iter=max_iter,
+                              workers=workers, progress=progress)
+        W = np.zeros((len(TV), bc.shape[1]))
+        W[keep] = Wk
+        W[np.flatnonzero(island), island_bone[island]] = 1.0
+    else:
+        W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, workers=workers, progress=progress)
+    D, _ = point_segment_distances(mesh.V, A, B)
+    raw = float(np.abs(W[:n].sum(axis=1) - 1.0).max())
     Ws, _ = normalize_rows(W[:n], np.argmin(D, axis=1))
     if not stats["converged"]:
         warnings.append("BBW active set did not converge within max_iter; weights are approximate")
@@ -547,4 +608,23 @@ def bbw_weights(
         "constrained_vertices": int(len(b)),
         "iterations": stats["iterations"],
     }
-    return SkinningResult(W=Ws, method="bbw", unreached_vertices=0, warnings=warnings, timings=timings, info=info)
+    return SkinningResult(W=Ws, method="bbw", unreached_vertices=0, rigid_islands=n_islands,
+                          island_vertices=int(island.sum()), raw_partition_error=raw, warnings=warnings,
+                          timings=timings, info=info)
+
+
+def tet_components_with(TT: np.ndarray, N: int, b: np.ndarray) -> np.ndarray:
+    """Tet vertices whose connected component (through tet edges) holds a vertex of ``b``.
+
+    Examples
+    --------
+    >>> tet_components_with(np.array([[0, 1, 2, 3], [4, 5, 6, 7]]), 8, np.array([1])).astype(int).tolist()
+    [1, 1, 1, 1, 0, 0, 0, 0]
+    """
+    i = TT[:, [0, 1, 2]].ravel()
+    j = TT[:, [1, 2, 3]].ravel()
+    G = sp.coo_matrix((np.ones(len(i)), (i, j)), shape=(N, N))
+    _, label = graph_components(G, directed=False)
+    ok = np.zeros(label.max() + 1 if N else 0, bool)
+    ok[label[b]] = True
+    return ok[label]

@@ -1,15 +1,20 @@
-"""Pinocchio's bone heat skinning weights (Baran & Popovic 2007).
+"""Bone heat skinning weights (Baran & Popovic 2007), with Blender's rules.
 
-Every vertex is attached to the nearest bone it can "see" (the segment from
-the vertex to the bone's closest point stays inside the mesh); the weights of
-bone ``j`` are the steady state of heat diffusion over the surface with that
-attachment as a source:
+Every vertex is attached to the bone nearest to it if that bone is visible
+from it (the segment from the vertex to the bone's closest point stays inside
+the mesh); the weights of bone ``j`` are the steady state of heat diffusion
+over the surface with that attachment as a source:
 
 .. math:: (-\\Delta + H)\\, w_j = H\\, p_j, \\qquad H_{ii} = c / d_i^2,
 
-where ``d_i`` is the distance from vertex ``i`` to its nearest visible bone and
+where ``d_i`` is the distance from vertex ``i`` to its nearest bone and
 ``p_j`` is 1 where bone ``j`` is that bone. All bones share one matrix, so it
 is factorised once.
+
+The scaling of the Laplacian, the distance and the attachment rule follow the
+two implementations of the method (Pinocchio's ``attachment.cpp`` and
+Blender's ``meshlaplacian.cc``), not the bare formula; see :func:`heat_weights`
+and ``docs/skinning.md``.
 """
 
 from __future__ import annotations
@@ -25,11 +30,19 @@ from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
-from rigkit.core.topology import connected_components, is_closed_manifold
-from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows
+from rigkit.core.topology import is_closed_manifold
+from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
 
-#: Pinocchio counts every visible bone within this factor of the nearest one.
+#: Bones within this factor of the nearest one share a vertex (Pinocchio's 1.0001, Blender's ``DISTANCE_EPSILON``).
 TIE_RATIO = 1.0001
+
+#: Blender's ``heat_limit_weight``: solved weights below ``WEIGHT_LIMIT_END`` are dropped, and those up to
+#: ``WEIGHT_LIMIT_START`` are ramped linearly from 0 to it, before the rows are scaled to sum 1.
+WEIGHT_LIMIT_END, WEIGHT_LIMIT_START = 0.025, 0.05
+
+#: Factor between the vertex area that scales Blender's Laplacian and Meyer et al.'s mixed Voronoi area
+#: (see :func:`heat_weights`, Notes).
+AREA_FACTOR = 4.0
 
 
 def _from_inside(src: np.ndarray, dst: np.ndarray, normal: np.ndarray) -> np.ndarray:
@@ -85,95 +98,103 @@ def segments_blocked(V: np.ndarray, F: np.ndarray, tree, starts: np.ndarray, end
     return (fid >= 0) & (np.nan_to_num(t, nan=np.inf) < limit)
 
 
-def visible_nearest_bones(
+def normal_weighted_distances(V: np.ndarray, N: np.ndarray, A: np.ndarray, B: np.ndarray):
+    """Vertex-to-bone distances, lengthened where the bone is not behind the vertex (Blender's rule).
+
+    Parameters
+    ----------
+    V, N : (n, 3) vertices and unit vertex normals
+    A, B : (b, 3) bone end points
+
+    Returns
+    -------
+    D : (n, b) Euclidean distances to the segments
+    T : (n, b) segment parameters of the closest points
+    Dn : (n, b) ``D / (0.5 (cos + 1.001))``, with ``cos`` the cosine between
+        the vertex normal and the direction from the closest bone point to the
+        vertex: unchanged for a bone straight under the surface, doubled for
+        one to the side, 2000 times longer for one in front of it.
+    """
+    D, T = point_segment_distances(V, A, B)
+    Pc = A[None, :, :] + T[:, :, None] * (B - A)[None, :, :]
+    cos = np.einsum("ijk,ik->ij", V[:, None, :] - Pc, N) / np.maximum(D, 1e-300)
+    return D, T, D / (0.5 * (cos + 1.001))
+
+
+def heat_sources(
     mesh: Mesh,
     A: np.ndarray,
     B: np.ndarray,
     *,
+    F: np.ndarray | None = None,
     skip: float | None = None,
     tie_ratio: float = TIE_RATIO,
     usable: np.ndarray | None = None,
     tree=None,
 ):
-    """Per vertex, the nearest bone visible from it (and its ties).
+    """Per vertex, the bones it is attached to: the nearest, if visible.
 
     Parameters
     ----------
     mesh : Mesh
     A, B : (b, 3) bone end points
+    F : (m, 3) int array, optional
+        Faces to use instead of ``mesh.F`` (e.g. reoriented outward).
     skip : float, optional
         Surface crossings closer than this to the vertex itself are ignored,
         so the faces around a vertex never hide a bone from it (default:
         a tenth of the mean edge length).
     tie_ratio : float
-        Visible bones no further than ``tie_ratio`` times the nearest visible
-        one are attached too (Pinocchio uses 1.0001).
+        Bones no further than ``tie_ratio`` times the nearest one are
+        candidates too.
     usable : (b,) bool array, optional
-        Bones that may be seen (default all); others are never candidates.
+        Bones that may be attached (default all).
     tree : igl.AABB, optional
-        A tree already built on the mesh.
+        A tree already built on ``(mesh.V, F)``.
 
     Returns
     -------
     attach : (n, b) bool array
-        Bones each vertex is attached to (at least one per vertex).
+        Visible bones among the nearest (none where the nearest is hidden).
     dist : (n,) float array
-        Distance to the attached bone(s).
-    unreached : (n,) bool array
-        Vertices that see no bone; they are attached to the nearest bone
-        regardless of visibility.
+        Distance to the nearest bone (:func:`normal_weighted_distances`).
+    nearest : (n,) int array
+        The nearest usable bone, visible or not.
 
     Notes
     -----
-    Rays are cast from the bone point towards the vertex, so the only
-    crossings near the vertex (its own faces) come last and are cut off by
-    ``skip``. A segment that crosses no face lies inside the mesh exactly
-    when it reaches the vertex from the inner side of the surface
-    (``(v - p) . n_v > 0``); bone points outside the mesh (joints outside)
-    are thereby never seen from outside. Candidates are tested nearest first, one batched ray cast per
-    rank, only for vertices that have not yet found a visible bone.
+    Blender's rule (``heat_set_H``): the nearest bone is taken over *all*
+    bones by the normal-weighted distance, and only then tested for
+    visibility; a vertex whose nearest bone is hidden gets no heat source and
+    its weights diffuse in from its neighbours. Pinocchio takes the nearest
+    *visible* bone instead; with it, a torso vertex attaches to a leg bone it
+    happens to see rather than to the spine under it, and on the elephant 8
+    of 24 bones dominated no vertex. Rays are cast from the bone point
+    towards the vertex; the segment must cross no face and arrive from the
+    inner side of the surface (``(v - p) . n_v > 0``).
     """
     import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
 
-    V, F = mesh.V, mesh.F
+    V = mesh.V
+    F = mesh.F if F is None else F
     n, b = V.shape[0], A.shape[0]
-    D, T = point_segment_distances(V, A, B)
     if skip is None:
         skip = 0.1 * mean_edge_length(V, F)
     N = vertex_normals(V, F)
     if tree is None:
         tree = igl.AABB()
         tree.init(V, F)
-    Dc = D if usable is None else np.where(usable[None, :], D, np.inf)
-    order = np.argsort(Dc, axis=1, kind="stable")
-    n_usable = b if usable is None else int(usable.sum())
-    tested = np.zeros((n, b), bool)
-    visible = np.zeros((n, b), bool)
-    found = np.zeros(n, bool)
-    for k in range(n_usable):  # rounds over candidate rank; each round is one batched ray cast
-        rows = np.flatnonzero(~found)
-        if rows.size == 0:
-            break
-        cols = order[rows, k]
-        src = A[cols] + T[rows, cols][:, None] * (B[cols] - A[cols])
-        ok = _from_inside(src, V[rows], N[rows]) & ~segments_blocked(V, F, tree, src, V[rows], skip)
-        tested[rows, cols] = True
-        visible[rows[ok], cols[ok]] = True
-        found[rows[ok]] = True
-    unreached = ~found
-    dmin = np.where(visible, D, np.inf).min(axis=1)
-    dmin[unreached] = Dc[unreached].min(axis=1)
-    # Ties (Pinocchio's 1.0001 rule): other visible bones about as near.
-    near = (Dc <= tie_ratio * dmin[:, None]) & ~tested & found[:, None]
-    ri, ci = np.nonzero(near)
-    if ri.size:
-        src = A[ci] + T[ri, ci][:, None] * (B[ci] - A[ci])
-        ok = _from_inside(src, V[ri], N[ri]) & ~segments_blocked(V, F, tree, src, V[ri], skip)
-        visible[ri[ok], ci[ok]] = True
-    attach = visible & (D <= tie_ratio * dmin[:, None])
-    nearest = np.argmin(Dc, axis=1)
-    attach[np.flatnonzero(unreached), nearest[unreached]] = True
-    return attach, dmin, unreached
+    _, T, Dn = normal_weighted_distances(V, N, A, B)
+    if usable is not None:
+        Dn = np.where(usable[None, :], Dn, np.inf)
+    nearest = np.argmin(Dn, axis=1)
+    dist = Dn[np.arange(n), nearest]
+    ri, ci = np.nonzero(Dn <= tie_ratio * dist[:, None])
+    src = A[ci] + T[ri, ci][:, None] * (B[ci] - A[ci])
+    ok = _from_inside(src, V[ri], N[ri]) & ~segments_blocked(V, F, tree, src, V[ri], skip)
+    attach = np.zeros((n, b), bool)
+    attach[ri[ok], ci[ok]] = True
+    return attach, dist, nearest
 
 
 def heat_weights(
@@ -183,35 +204,36 @@ def heat_weights(
     c: float = 1.0,
     tie_ratio: float = TIE_RATIO,
     skip: float | None = None,
-    fallback: str = "nearest",
+    fallback: str = "diffuse",
+    weight_limit: bool = True,
     progress=None,
 ) -> SkinningResult:
-    """Bone heat skinning weights (Pinocchio, Baran & Popovic 2007).
+    """Bone heat skinning weights (Pinocchio, Baran & Popovic 2007), as Blender computes them.
 
     Parameters
     ----------
     mesh : Mesh
-        Triangle surface; need not be closed. Unless it is closed,
-        edge-manifold and consistently oriented
-        (:func:`rigkit.core.topology.is_closed_manifold`) there is no inside
-        test: every bone may be seen, visibility only counts the faces that
-        exist, and the side a segment arrives from is judged by the vertex
-        normal.
+        Triangle surface, edge-manifold and consistently oriented; it need
+        not be closed. A closed mesh whose faces point inward (negative
+        volume) is used with its orientation reversed, with a warning. Unless
+        it is closed (:func:`rigkit.core.topology.is_closed_manifold`) there
+        is no inside test: every bone may be seen.
     skeleton : Skeleton
         Bones ``skeleton.BE``; point handles (joints on no bone) are ignored.
     c : float
-        Heat weight: ``H_ii = c / d_i^2`` (Pinocchio uses 1).
+        Heat weight: ``H_ii = c / d_i^2`` (Pinocchio and Blender use 1).
     tie_ratio : float
-        Visible bones within this factor of the nearest visible distance are
-        attached as well, sharing the source equally.
-    fallback : {"nearest", "diffuse"}
-        Vertices that see no bone: attach them to the nearest bone anyway
-        (default), or give them no heat source so their weights diffuse in
-        from their neighbours (Blender's choice; a connected part where no
-        vertex sees a bone still uses the nearest bone).
+        Bones within this factor of the nearest distance share the source.
     skip : float, optional
         Surface crossings closer than this to a vertex do not hide a bone
         from it (default: a tenth of the mean edge length).
+    fallback : {"diffuse", "nearest"}
+        Vertices whose nearest bone is hidden: no heat source, so their
+        weights diffuse in from their neighbours (default, Blender's and
+        Pinocchio's choice), or attach them to that bone anyway.
+    weight_limit : bool
+        Apply Blender's ``heat_limit_weight`` to the solution (drop weights
+        below 0.025, ramp those up to 0.05) before scaling the rows.
     progress : callable(str), optional
         Called with each stage's name as it starts.
 
@@ -219,28 +241,53 @@ def heat_weights(
     -------
     SkinningResult
         ``W`` (n, b) with rows summing to 1 (to 1e-12) and values in [0, 1];
-        ``unreached_vertices`` counts vertices that see no bone and were
-        attached to the nearest bone instead.
+        ``unreached_vertices`` counts vertices whose nearest bone is hidden
+        (diffused, or attached anyway with ``fallback="nearest"``);
+        ``rigid_islands`` / ``island_vertices`` count connected parts where
+        no vertex has a source, each bound rigidly to its nearest bone.
+
+    Raises
+    ------
+    InputError
+        A non-manifold or inconsistently oriented mesh, or no bone inside it.
 
     Notes
     -----
-    The surface Laplacian is used in its mass-normalised form
-    ``Delta = M^{-1} L`` (``L`` the cotangent matrix, ``M`` the lumped
-    barycentric mass matrix), as Pinocchio does; multiplying the system by
-    ``M`` gives the symmetric positive definite ``(-L + M H) w = M H p``,
-    solved for all bones with one Cholesky factorisation. The solution is
-    clipped to [0, 1] and each row scaled to sum 1.
+    The system is ``(-L + 4 A H) w = 4 A H p`` with ``L`` the cotangent matrix
+    and ``A`` the mixed Voronoi areas (Meyer et al.), which is Blender's: its
+    Laplacian row ``i`` is the cotangent edge weight divided by the number of
+    faces on the edge (a half on a manifold edge, so libigl's ``L``) times
+    ``0.5 / varea_i``, where ``varea`` is twice Meyer's mixed area; that is
+    ``L / (4 A)``, to which ``H`` is added. Pinocchio's ``attachment.cpp``
+    has ``2 (-L + A_ring H)`` with ``A_ring`` the full one-ring area, three
+    times the barycentric mass. The paper's ``-Delta + H`` with Meyer's
+    ``Delta = A^{-1} L`` is ``-L + A H``: a quarter (a third) of the heat the
+    implementations use, which made the weights diffuse. ``d_i`` is the
+    normal-weighted distance of :func:`normal_weighted_distances`, and
+    attachment follows :func:`heat_sources`.
     """
     check_skeleton(skeleton, "bone heat")
     if fallback not in ("diffuse", "nearest"):
         raise ParamError("fallback", f"fallback must be 'diffuse' or 'nearest', got {fallback!r}")
     if not c > 0 or not np.isfinite(c):
         raise ParamError("c", f"heat weight c must be a positive number, got {c}")
+    nm = mesh.nonmanifold_edges
+    if len(nm):
+        a, b = nm[0]
+        raise InputError(
+            f"bone heat needs an edge-manifold mesh; {len(nm)} edges have more than two faces (first: vertices {a}-{b})",
+            mesh.source,
+        )
+    if not mesh.is_consistently_oriented:
+        raise InputError("bone heat needs consistently oriented faces; some edges are used twice in the same direction", mesh.source)
     st = Stages(progress)
-    V, F = mesh.V, mesh.F
+    V = mesh.V
+    F, flipped = outward_faces(mesh)
     BE = skeleton.BE
     A, B = skeleton.C[BE[:, 0]], skeleton.C[BE[:, 1]]
     warnings: list[str] = []
+    if flipped:
+        warnings.append("the mesh is inside out (its faces point inward); its orientation was reversed for the weights")
 
     st.start("visibility")
     import igl  # deferred: importing libigl costs ~0.3 s, and only the weight methods need it
@@ -264,39 +311,48 @@ def heat_weights(
         )
     if not usable.all():
         warnings.append(f"{int((~usable).sum())} bone(s) lie entirely outside the mesh and get no vertices")
-    attach, dist, unreached = visible_nearest_bones(
-        mesh, A, B, skip=skip, tie_ratio=tie_ratio, usable=usable, tree=tree
-    )
-    n_unreached = int(unreached.sum())
+    attach, dist, nearest = heat_sources(mesh, A, B, F=F, skip=skip, tie_ratio=tie_ratio, usable=usable, tree=tree)
+    unreached = ~attach.any(axis=1)
+    if fallback == "nearest":
+        attach[np.flatnonzero(unreached), nearest[unreached]] = True
+    # Connected parts where no vertex has a source (a bone-less island, a
+    # vertex on no face) would make the system singular: bound rigidly.
+    island, island_bone, n_islands = rigid_islands(F, mesh.n_vertices, attach.any(axis=1), V, A, B, usable)
+    n_island = int(island.sum())
+    n_unreached = int((unreached & ~island).sum())
     if n_unreached:
-        how = "attached to the nearest bone" if fallback == "nearest" else "weighted by diffusion from their neighbours"
-        warnings.append(f"{n_unreached} vertices see no bone; they are {how}")
+        how = "attached to it anyway" if fallback == "nearest" else "weighted by diffusion from their neighbours"
+        warnings.append(f"{n_unreached} vertices cannot see their nearest bone; they are {how}")
+    if n_islands:
+        warnings.append(
+            f"{n_islands} connected part(s) ({n_island} vertices) see no bone; each is bound rigidly to its nearest bone"
+        )
 
     st.start("laplacian")
     L = cotmatrix(V, F)
-    m = massmatrix(V, F).diagonal()
+    area = AREA_FACTOR * massmatrix(V, F, kind="voronoi").diagonal()
     floor = 1e-6 * mesh.bbox_diagonal
-    H = c / np.maximum(dist, floor) ** 2
-    if fallback == "diffuse" and unreached.any():
-        # No heat source at unseen vertices; their weights come from their
-        # neighbours, except in a connected part where no vertex sees a bone.
-        _, comp = connected_components(F, mesh.n_vertices)
-        seen_comp = np.zeros(comp.max() + 1, bool)
-        seen_comp[comp[~unreached]] = True
-        H[unreached & seen_comp[comp]] = 0.0
-    MH = m * H
-    # Vertices on no face (massless, no Laplacian row) simply take their source.
-    loose = np.bincount(F.ravel(), minlength=mesh.n_vertices) == 0
-    MH[loose] = 1.0
+    k = attach.sum(axis=1)
+    MH = area * c * k / np.maximum(dist, floor) ** 2  # Blender: H = (number of sources) c / d^2
+    P = attach / np.maximum(k, 1)[:, None]
+    MH[island] = 1.0
+    P[island] = 0.0
+    P[np.flatnonzero(island), island_bone[island]] = 1.0
     Amat = (-L + sp.diags(MH)).tocsc()
-    P = attach / attach.sum(axis=1, keepdims=True)
 
     st.start("factorize")
     fac = factorize(Amat, what="bone heat system")
     st.start("solve")
     W = fac.solve(MH[:, None] * P)
     W = W.reshape(mesh.n_vertices, -1)
-    W, n_dead = normalize_rows(W, np.argmax(P, axis=1))
+    raw = float(np.abs(W.sum(axis=1) - 1.0).max()) if W.size else 0.0
+    if weight_limit:
+        ramp = (W - WEIGHT_LIMIT_END) / (WEIGHT_LIMIT_START - WEIGHT_LIMIT_END) * WEIGHT_LIMIT_START
+        W = np.where(W < WEIGHT_LIMIT_END, 0.0, np.where(W < WEIGHT_LIMIT_START, ramp, W))
+    W, n_dead = normalize_rows(W, np.where(island, island_bone, nearest))
     timings = st.finish()
     info = {"vertices": mesh.n_vertices, "bones": skeleton.n_bones, "rows_without_heat": n_dead}
-    return SkinningResult(W=W, method="heat", unreached_vertices=n_unreached, warnings=warnings, timings=timings, info=info)
+    return SkinningResult(
+        W=W, method="heat", unreached_vertices=n_unreached, rigid_islands=n_islands, island_vertices=n_island,
+        raw_partition_error=raw, warnings=warnings, timings=timings, info=info,
+    )

@@ -12,7 +12,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import point_segment_distances
+from rigkit.core.mesh import Mesh
+from rigkit.core.params import ParamError
 from rigkit.core.skeleton import Skeleton
+from rigkit.core.topology import connected_components, is_closed_manifold
 
 
 @dataclass
@@ -27,8 +31,16 @@ class SkinningResult:
     method : str
         ``"bbw"`` or ``"heat"``.
     unreached_vertices : int
-        Vertices that got a fallback instead of the method's own answer (bone
-        heat: vertices from which no bone is visible; bbw: 0).
+        Bone heat: vertices whose nearest bone is hidden from them (their
+        weights diffuse in from their neighbours); bbw: 0.
+    rigid_islands, island_vertices : int
+        Connected parts of the mesh that no bone reaches (no bone inside for
+        BBW, no vertex with a heat source for bone heat), and their vertices:
+        each part is bound rigidly to its nearest bone (:func:`rigid_islands`).
+    raw_partition_error : float or None
+        Largest ``|sum_j W_ij - 1|`` of the method's own solution, before
+        clipping and row scaling (:func:`normalize_rows`): what the solver
+        gives, as opposed to :attr:`max_partition_error`, what is returned.
     warnings : list of str
         Non-fatal problems (e.g. joints outside the mesh).
     timings : dict of str to float
@@ -49,6 +61,9 @@ class SkinningResult:
     W: np.ndarray
     method: str
     unreached_vertices: int = 0
+    rigid_islands: int = 0
+    island_vertices: int = 0
+    raw_partition_error: float | None = None
     warnings: list = field(default_factory=list)
     timings: dict = field(default_factory=dict)
     info: dict = field(default_factory=dict)
@@ -62,8 +77,9 @@ class SkinningResult:
         """The numbers a user wants, as plain JSON-able values.
 
         Keys: ``method``, ``time_s``, ``min_weight``, ``max_weight``,
-        ``max_partition_error``, ``unreached_vertices``, ``warnings``, and one
-        ``time_<stage>_s`` per timing stage.
+        ``max_partition_error``, ``unreached_vertices``, ``rigid_islands``,
+        ``island_vertices``, ``raw_partition_error`` (when known),
+        ``warnings``, and one ``time_<stage>_s`` per timing stage.
         """
         out = {
             "method": self.method,
@@ -72,8 +88,12 @@ class SkinningResult:
             "max_weight": float(self.W.max()) if self.W.size else 0.0,
             "max_partition_error": self.max_partition_error,
             "unreached_vertices": int(self.unreached_vertices),
+            "rigid_islands": int(self.rigid_islands),
+            "island_vertices": int(self.island_vertices),
             "warnings": list(self.warnings),
         }
+        if self.raw_partition_error is not None:
+            out["raw_partition_error"] = float(self.raw_partition_error)
         for k, v in self.timings.items():
             if k != "total":
                 out[f"time_{k}_s"] = float(v)
@@ -132,3 +152,128 @@ def check_skeleton(skeleton: Skeleton, what: str) -> None:
     """
     if skeleton.n_bones == 0:
         raise InputError(f"{what} needs a skeleton with at least one bone", skeleton.source)
+
+
+def outward_faces(mesh: Mesh) -> tuple[np.ndarray, bool]:
+    """The faces of ``mesh``, reversed if it is a closed manifold whose faces point inward.
+
+    Returns
+    -------
+    F : (m, 3) int array
+    flipped : bool
+        True when the signed volume was negative and ``F`` is reversed.
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> outward_faces(Mesh(V, F))[1], outward_faces(Mesh(V, F[:, ::-1]))[1]
+    (False, True)
+    """
+    F = mesh.F
+    if not is_closed_manifold(F):
+        return F, False
+    V = mesh.V
+    vol = np.einsum("ij,ij->i", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])).sum() / 6.0
+    if vol < 0:
+        return np.ascontiguousarray(F[:, ::-1]), True
+    return F, False
+
+
+def rigid_islands(F, n: int, reached: np.ndarray, V: np.ndarray, A: np.ndarray, B: np.ndarray, usable: np.ndarray | None = None):
+    """Connected parts of a mesh that no bone reaches, and the bone nearest to each.
+
+    The one rule both weight methods use for a part the method cannot weight
+    (a bone-less island such as an eye or a prop, a vertex on no face): it
+    moves rigidly with the bone nearest to it (the smallest vertex-to-bone
+    distance over the part).
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+    n : int
+        Number of vertices.
+    reached : (n,) bool array
+        Vertices the method reaches (a part with none is an island).
+    V : (n, 3) float array
+    A, B : (b, 3) bone end points
+    usable : (b,) bool array, optional
+        Bones that may be chosen (default all).
+
+    Returns
+    -------
+    island : (n,) bool array
+        Vertices in an island.
+    bone : (n,) int array
+        Each island vertex's bone (-1 elsewhere).
+    count : int
+        Number of islands.
+
+    Examples
+    --------
+    Two triangles; only the first is reached. The second goes to bone 1, the nearer one:
+
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 0, 0], [6, 0, 0], [5, 1, 0]])
+    >>> A, B = np.array([[0.0, 0, 1], [5, 0, 1]]), np.array([[1.0, 0, 1], [6, 0, 1]])
+    >>> island, bone, count = rigid_islands([[0, 1, 2], [3, 4, 5]], 6, np.arange(6) < 3, V, A, B)
+    >>> island.tolist(), bone.tolist(), count
+    ([False, False, False, True, True, True], [-1, -1, -1, 1, 1, 1], 1)
+    """
+    _, comp = connected_components(F, n)
+    seen = np.zeros(comp.max() + 1 if n else 0, bool)
+    seen[comp[reached]] = True
+    island = ~seen[comp]
+    bone = np.full(n, -1, np.int64)
+    if not island.any():
+        return island, bone, 0
+    idx = np.flatnonzero(island)
+    D, _ = point_segment_distances(V[idx], A, B)
+    if usable is not None:
+        D = np.where(usable[None, :], D, np.inf)
+    ids, local = np.unique(comp[idx], return_inverse=True)
+    best = np.full((len(ids), A.shape[0]), np.inf)
+    np.minimum.at(best, local, D)
+    bone[idx] = np.argmin(best, axis=1)[local]
+    return island, bone, len(ids)
+
+
+def limit_influences(W: np.ndarray, k: int) -> np.ndarray:
+    """Keep the ``k`` largest weights of each row and scale the row to sum 1.
+
+    What a game engine or glTF player keeps (four influences per vertex,
+    eight with a second ``JOINTS_1`` set), applied once so that the weights
+    written, posed and exported are one rig.
+
+    Parameters
+    ----------
+    W : (n, b) float array
+        Non-negative weights.
+    k : int
+        Influences per vertex, at least 1 (``k >= b`` keeps every weight).
+
+    Returns
+    -------
+    (n, b) float array
+        At most ``k`` non-zero entries per row (the largest; of equal ones
+        the lower bone index), rows summing to 1.
+
+    Raises
+    ------
+    ParamError
+        ``k`` below 1.
+
+    Examples
+    --------
+    >>> limit_influences(np.array([[0.5, 0.25, 0.25], [0.0, 0.0, 1.0]]), 2).tolist()
+    [[0.6666666666666666, 0.3333333333333333, 0.0], [0.0, 0.0, 1.0]]
+    """
+    if int(k) != k or k < 1:
+        raise ParamError("max_influences", f"max influences must be a whole number of at least 1, got {k}")
+    W = np.clip(np.asarray(W, dtype=np.float64), 0.0, None)
+    if k >= W.shape[1]:
+        return W.copy()
+    drop = np.argsort(-W, axis=1, kind="stable")[:, int(k) :]
+    out = W.copy()
+    np.put_along_axis(out, drop, 0.0, axis=1)
+    s = out.sum(axis=1, keepdims=True)
+    return out / np.where(s > 0, s, 1.0)

@@ -29,7 +29,7 @@ def plot_face_rig(path, neutral, F, prior, refined, names, *, k: int = 3, view=(
     rows = np.argsort(-change.sum(axis=1))[:k]
     vmax = float(change[rows].max()) or 1.0
     fig, axes = plt.subplots(k, 3, figsize=(9, 3.1 * k), dpi=100, squeeze=False)
-    cmap = plt.get_cmap("magma")
+    cmap = plt.get_cmap("YlOrRd")  # light where nothing changed, so the shading shows the face
     for r, s in enumerate(rows):
         for c, (title, V, colors) in enumerate((
             ("transferred", neutral + prior[s], None),

@@ -47,6 +47,12 @@ MAX_UPLOAD = 32 << 20
 MAX_SESSIONS = 64
 #: seconds a session may stay idle before it is freed (default of ``idle_timeout``)
 IDLE_TIMEOUT = 1800.0
+#: sessions one client address may hold; beyond, its own longest-idle session is freed (``max_sessions_per_client``)
+MAX_SESSIONS_PER_CLIENT = 16
+#: a session used within this many seconds is never freed to make room for another (``min_idle``)
+MIN_IDLE = 60.0
+#: the host names (``Host`` header, without port) the studio answers to by default (``allowed_hosts``)
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
 #: every limit by the name ``docs/web-api.md`` gives it
 LIMITS = {
@@ -58,6 +64,8 @@ LIMITS = {
     "max_canvas": MAX_CANVAS,
     "max_coord": MAX_COORD,
     "max_session_operations": MAX_SESSION_OPERATIONS,
+    "max_sessions_per_client": MAX_SESSIONS_PER_CLIENT,
+    "min_idle": MIN_IDLE,
 }
 
 # --------------------------------------------------------------- sessions
@@ -65,6 +73,11 @@ LIMITS = {
 COOKIE = "rigkit_session"
 #: the header that names a session, in requests and in every answer
 HEADER = "X-Rigkit-Session"
+#: set (to ``1``) on an answer to a request that named a session the server no longer has
+EXPIRED_HEADER = "X-Rigkit-Session-Expired"
+#: the error of an operation sent for a session the server no longer has (409)
+EXPIRED_MESSAGE = ("your session expired (no request for longer than the idle timeout) or the server restarted: "
+                   "the model it held is gone; a new session has started")
 
 
 # -------------------------------------------------------------- endpoints
@@ -128,11 +141,14 @@ UPLOAD_ROUTES = tuple(sorted({e.route for e in ENDPOINTS if e.upload}))
 STATUS_CODES = {
     200: "success",
     400: "a malformed request or input the library refuses (the model is unchanged)",
+    403: "another site: a foreign Host, a foreign Origin, or Sec-Fetch-Site other than same-origin/none on /api/",
     404: "no such path",
     405: "a method the path does not take",
-    413: "a request body over max_body (max_upload for uploads)",
-    500: "a bug in the server or library (the model is unchanged)",
-    503: "too many sessions (max_sessions), or GET / before the front end is built",
+    409: "an operation for a session that expired (a new, empty session has started)",
+    413: "a request body over max_body (max_upload for uploads), or one that needs more memory than the server has",
+    415: "a POST whose Content-Type is not application/json, application/octet-stream or model/gltf-binary",
+    500: "a bug in the server or library (the model is unchanged; no details in the answer)",
+    503: "every session in use within min_idle seconds (max_sessions), or GET / before the front end is built",
 }
 
 
@@ -205,7 +221,10 @@ def number(x, name: str) -> float:
     """
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         raise RequestError(f"{name} must be a number", name)
-    v = float(x)
+    try:
+        v = float(x)
+    except OverflowError:  # an integer of hundreds of digits
+        v = math.inf
     if not math.isfinite(v) or abs(v) > MAX_COORD:
         raise RequestError(f"{name} must be a finite number of magnitude at most {MAX_COORD:g}", name)
     return v
@@ -226,7 +245,8 @@ def integer(x, name: str, lo: int, hi: int) -> int:
     if isinstance(x, bool) or not isinstance(x, int):
         raise RequestError(f"{name} must be an integer", name)
     if not lo <= x <= hi:
-        raise RequestError(f"{name} must be in {lo}..{hi}, got {x}", name)
+        got = str(x) if abs(x) < 10**18 else f"an integer of {len(str(abs(x)))} digits"
+        raise RequestError(f"{name} must be in {lo}..{hi}, got {got}", name)
     return int(x)
 
 
@@ -263,7 +283,10 @@ def points(x, name: str = "stroke", min_n: int = 2, max_n: int = MAX_STROKE_POIN
         if (not isinstance(p, (list, tuple)) or len(p) != 2
                 or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in p)):
             raise RequestError(f"{name}[{i}] must be a pair of numbers [x, y]", name)
-    P = np.asarray(x, dtype=np.float64)
+    try:
+        P = np.asarray(x, dtype=np.float64)
+    except OverflowError:  # an integer of hundreds of digits
+        raise RequestError(f"{name} has non-finite or huge coordinates", name) from None
     if not np.isfinite(P).all() or np.abs(P).max() > MAX_COORD:
         raise RequestError(f"{name} has non-finite or huge coordinates", name)
     return P

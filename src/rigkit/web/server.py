@@ -8,9 +8,17 @@ Sessions
 --------
 A session is named by an unguessable random id, sent back in the
 ``rigkit_session`` cookie and the ``X-Rigkit-Session`` header; a client may
-send either. An id the server does not know (never issued, or freed after
-``idle_timeout`` seconds without a request) starts a *new* session with a new
-id: clients can never choose an id. Each session has its own model and lock.
+send either. Only a state change (a ``POST``) creates a session; a read
+without a known session answers for an empty model and creates nothing. An
+id the server does not know (never issued, or freed after ``idle_timeout``
+seconds without a request) is answered with ``X-Rigkit-Session-Expired: 1``;
+an operation sent with it is refused (409, the model it was meant for is
+gone) and a new session starts: clients can never choose an id. Each
+session has its own model and lock. When ``max_sessions`` are held, a session
+holding no work (an empty model, nothing to undo) is freed for a new one,
+else the one idle longest, a client's own once it holds
+``max_sessions_per_client``; a session with work used in the last
+``min_idle`` seconds is never freed for another (503 instead).
 
 Security
 --------
@@ -19,7 +27,13 @@ and session files; 413 beyond), every field is validated before the library
 sees it (400 with ``{"error": message}`` otherwise, model unchanged), nothing
 a client sends is ever used as a file path (uploads are parsed from memory,
 nothing is written to disk), and the server binds to 127.0.0.1 unless told
-otherwise. The app writes nothing into the installed package: the front end
+otherwise. Other sites are refused (403): a ``Host`` that is not this
+machine's name (DNS rebinding), an ``Origin`` other than the page's own, and a
+``Sec-Fetch-Site`` other than ``same-origin``/``none`` on the API; a ``POST``
+must have a JSON or binary content type (415 otherwise), which a page of
+another origin cannot send without a CORS preflight that the server never
+grants. Error bodies never carry exception text or server paths
+(docs/security.md). The app writes nothing into the installed package: the front end
 is served read-only from ``static_dir``.
 """
 
@@ -39,7 +53,7 @@ import numpy as np
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import Request
-from starlette.responses import FileResponse, JSONResponse, PlainTextResponse, Response
+from starlette.responses import FileResponse, PlainTextResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
@@ -48,11 +62,16 @@ from rigkit.web import STATIC_DIR
 from rigkit.web.protocol import (
     COOKIE,
     ENDPOINTS,
+    EXPIRED_HEADER,
+    EXPIRED_MESSAGE,
     HEADER,
     IDLE_TIMEOUT,
+    LOCAL_HOSTS,
     MAX_BODY,
     MAX_SESSIONS,
+    MAX_SESSIONS_PER_CLIENT,
     MAX_UPLOAD,
+    MIN_IDLE,
     UPLOAD_ROUTES,
 )
 from rigkit.web.studio import Studio
@@ -65,6 +84,7 @@ log = logging.getLogger("rigkit.web")
 class Session:
     sid: str
     studio: Studio
+    client: str = ""
     last_used: float = field(default_factory=time.monotonic)
 
 
@@ -81,13 +101,17 @@ class SessionStore:
         Sessions held at once.
     """
 
-    def __init__(self, factory, idle_timeout: float = IDLE_TIMEOUT, max_sessions: int = MAX_SESSIONS):
+    def __init__(self, factory, idle_timeout: float = IDLE_TIMEOUT, max_sessions: int = MAX_SESSIONS,
+                 max_per_client: int | None = None, min_idle: float = MIN_IDLE):
         self.factory = factory
         self.idle_timeout = float(idle_timeout)
         self.max_sessions = int(max_sessions)
+        self.max_per_client = int(max_per_client or max_sessions)
+        self.min_idle = float(min_idle)
         self._sessions: dict[str, Session] = {}
         self._lock = threading.Lock()
         self.freed = 0
+        self.evicted = 0
 
     def __len__(self) -> int:
         return len(self._sessions)
@@ -105,21 +129,44 @@ class SessionStore:
             self.freed += len(dead)
         return len(dead)
 
-    def get(self, sid: str | None) -> tuple[Session, bool]:
-        """The session named ``sid``, or a new one; returns ``(session, created)``."""
+    def lookup(self, sid: str | None) -> Session | None:
+        """The session named ``sid`` (its idle clock restarted), or None; never creates one."""
         self.sweep()
         with self._lock:
             s = self._sessions.get(sid) if isinstance(sid, str) else None
             if s is not None:
                 s.last_used = time.monotonic()
-                return s, False
-            if len(self._sessions) >= self.max_sessions:
-                raise StoreFull()
+            return s
+
+    def create(self, client: str = "") -> Session:
+        """A new session for ``client`` (its address), freeing the longest-idle one when full.
+
+        The session freed is one holding no work (an empty model with nothing
+        to undo) if there is one, else the one idle longest. Raises
+        :class:`StoreFull` when every candidate holds work and was used in the
+        last ``min_idle`` seconds.
+        """
+        self.sweep()
         studio = self.factory()  # outside the lock: may import the library
         with self._lock:
-            new = Session(secrets.token_urlsafe(24), studio)
+            now = time.monotonic()
+            own = [v for v in self._sessions.values() if v.client == client]
+            pool = own if len(own) >= self.max_per_client else (
+                list(self._sessions.values()) if len(self._sessions) >= self.max_sessions else [])
+            if pool:
+                # a session holding no work (no parts, nothing to undo) goes first, whatever its age; one with work
+                # only after min_idle seconds unused
+                empty = [v for v in pool if v.studio.empty]
+                idle = empty or [v for v in pool if now - v.last_used >= self.min_idle]
+                if not idle:
+                    raise StoreFull()
+                victim = min(idle, key=lambda v: v.last_used)
+                del self._sessions[victim.sid]
+                self.evicted += 1
+                log.info("freed an idle session for a new one (%d held)", len(self._sessions))
+            new = Session(secrets.token_urlsafe(24), studio, client=client)
             self._sessions[new.sid] = new
-        return new, True
+        return new
 
 
 class StoreFull(Exception):
@@ -194,11 +241,70 @@ async def _drain(receive, budget: int) -> None:
 
 
 async def _send_error(send, status: int, message: str):
-    body = json.dumps({"error": message}).encode()
+    body = json.dumps({"error": message}).encode()  # ensure_ascii: any text encodes
     await send({"type": "http.response.start", "status": status,
                 "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode()),
                             (b"connection", b"close")]})
     await send({"type": "http.response.body", "body": body})
+
+
+# ------------------------------------------------------------- other sites
+def host_name(host: str) -> str:
+    """The name part of a ``Host`` header (``[::1]:8000`` -> ``::1``, ``LocalHost:80`` -> ``localhost``).
+
+    Examples
+    --------
+    >>> host_name("[::1]:8000"), host_name("LocalHost:80"), host_name("127.0.0.1")
+    ('::1', 'localhost', '127.0.0.1')
+    """
+    host = host.strip().lower()
+    if host.startswith("["):
+        return host[1:].split("]", 1)[0]
+    return host.rsplit(":", 1)[0] if host.count(":") == 1 else host
+
+
+def foreign(scope, allowed_hosts: frozenset) -> tuple[int, str] | None:
+    """Why a request comes from another site, as ``(status, message)``, or None when it is the studio's own.
+
+    A ``Host`` not in ``allowed_hosts`` (DNS rebinding: a remote name resolving
+    to 127.0.0.1), an ``Origin`` that is not ``http://<Host>``, or (on
+    ``/api/``) a ``Sec-Fetch-Site`` other than ``same-origin`` or ``none``
+    (another site, or another port of 127.0.0.1, in the same browser) is
+    refused with 403; a ``POST`` without a JSON or binary content type (which
+    a form or a ``text/plain`` fetch of another page could send without a CORS
+    preflight) with 415.
+    """
+    headers = {}
+    for k, v in scope.get("headers") or []:
+        headers.setdefault(k.decode("latin-1").lower(), v.decode("latin-1"))
+    host = headers.get("host", "")
+    if host_name(host) not in allowed_hosts:
+        return 403, "this server answers only to its own address (the Host header names another site)"
+    origin = headers.get("origin")
+    if origin is not None and origin.lower() not in (f"http://{host}".lower(), f"https://{host}".lower()):
+        return 403, "cross-origin requests are refused"
+    path = scope.get("path", "")
+    if path.startswith("/api/") and headers.get("sec-fetch-site", "same-origin") not in ("same-origin", "none"):
+        return 403, "requests from other sites are refused"
+    if scope.get("method") == "POST":
+        ctype = headers.get("content-type", "").split(";", 1)[0].strip().lower()
+        if ctype not in POST_TYPES:
+            return 415, f"a POST must have Content-Type {' or '.join(sorted(POST_TYPES))}"
+    return None
+
+
+#: content types a POST may have: none of them can be sent by another site's page without a CORS preflight
+POST_TYPES = frozenset({"application/json", "application/octet-stream", "model/gltf-binary"})
+
+
+def json_answer(content, status_code: int = 200) -> Response:
+    """A JSON answer with non-ASCII escaped (lone surrogates from a request cannot break it)."""
+    body = json.dumps(content, ensure_ascii=True, allow_nan=False, separators=(",", ":")).encode("ascii")
+    return Response(body, status_code=status_code, media_type="application/json")
+
+
+#: what a bug's 500 answer says (the details go to the server's log, never to the client)
+INTERNAL_ERROR = "internal error: the model is unchanged; the server's log has the details"
 
 
 # ---------------------------------------------------------------------- app
@@ -216,7 +322,9 @@ class FrontEnd:
 
 
 def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, max_upload: int = MAX_UPLOAD,
-               max_sessions: int = MAX_SESSIONS, studio_factory=None, warm: bool = True, static_dir=None):
+               max_sessions: int = MAX_SESSIONS, max_sessions_per_client: int = MAX_SESSIONS_PER_CLIENT,
+               min_idle: float = MIN_IDLE, allowed_hosts=LOCAL_HOSTS, studio_factory=None, warm: bool = True,
+               static_dir=None):
     """Build the studio's ASGI application.
 
     Parameters
@@ -227,6 +335,13 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
         Request body limits in bytes: ordinary requests / imports and session files.
     max_sessions : int
         Sessions held at once.
+    max_sessions_per_client : int
+        Sessions one client address holds at once (its own idlest is freed for a new one).
+    min_idle : float
+        A session used within this many seconds is never freed for another.
+    allowed_hosts : iterable of str
+        Host names (without port) the server answers to; default this
+        machine's loopback names (:data:`rigkit.web.protocol.LOCAL_HOSTS`).
     studio_factory : callable, optional
         Makes a session's :class:`~rigkit.web.studio.Studio` (default ``Studio()``).
     warm : bool
@@ -242,34 +357,55 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
     app
         An ASGI app; ``app.state.store`` is the :class:`SessionStore`.
     """
-    store = SessionStore(studio_factory or Studio, idle_timeout, max_sessions)
+    factory = studio_factory or (lambda: Studio(max_session_bytes=max_upload))
+    store = SessionStore(factory, idle_timeout, max_sessions, max_sessions_per_client, min_idle)
     static_dir = Path(STATIC_DIR if static_dir is None else static_dir)
+    blank = Session("", factory())  # what a read without a session sees; reads never change it
 
-    def session_of(request: Request) -> tuple[Session, bool]:
-        sid = request.headers.get(HEADER) or request.cookies.get(COOKIE)
-        return store.get(sid)
-
-    def reply(session: Session, created: bool, response: Response) -> Response:
-        response.headers[HEADER] = session.sid
+    def reply(session: Session | None, created: bool, expired: bool, response: Response) -> Response:
+        if session is not None:
+            response.headers[HEADER] = session.sid
+        if expired:
+            response.headers[EXPIRED_HEADER] = "1"
         response.headers["Cache-Control"] = "no-store"
         if created:
             response.set_cookie(COOKIE, session.sid, httponly=True, samesite="strict", path="/")
         return response
 
-    def endpoint(fn):
+    async def answer(fn, request: Request, session: Session) -> Response:
+        try:
+            return await fn(request, session)
+        except InputError as err:
+            return json_answer({"error": str(err)}, status_code=400)
+        except RecursionError:
+            return json_answer({"error": "the request is nested too deeply"}, status_code=400)
+        except MemoryError:
+            log.error("out of memory in %s", request.url.path)
+            return json_answer({"error": "the request needs more memory than the server has; the model is unchanged"},
+                            status_code=413)
+        except Exception:  # a bug: the model is unchanged (operations commit last); say so, without details
+            log.exception("internal error in %s", request.url.path)
+            return json_answer({"error": INTERNAL_ERROR}, status_code=500)
+
+    def endpoint(fn, mutates: bool):
         async def handler(request: Request):
-            try:
-                session, created = session_of(request)
-            except StoreFull:
-                return JSONResponse({"error": "too many sessions; try again later"}, status_code=503)
-            try:
-                resp = await fn(request, session)
-            except InputError as err:
-                resp = JSONResponse({"error": str(err)}, status_code=400)
-            except Exception as err:  # a bug: the model is unchanged (operations commit last); say so
-                log.exception("internal error in %s", request.url.path)
-                resp = JSONResponse({"error": f"internal error ({type(err).__name__}: {err})"}, status_code=500)
-            return reply(session, created, resp)
+            sid = request.headers.get(HEADER) or request.cookies.get(COOKIE)
+            session = store.lookup(sid)
+            expired = session is None and bool(sid)
+            if session is None and not mutates:  # a read: answer for an empty model, create nothing
+                return reply(None, False, expired, await answer(fn, request, blank))
+            created = False
+            if session is None:
+                client = request.client.host if request.client else ""
+                try:
+                    session = store.create(client)
+                except StoreFull:
+                    return reply(None, False, expired, json_answer(
+                        {"error": "too many sessions in use; try again in a minute"}, status_code=503))
+                created = True
+                if expired and request.url.path == "/api/op":
+                    return reply(session, True, True, json_answer({"error": EXPIRED_MESSAGE}, status_code=409))
+            return reply(session, created, expired, await answer(fn, request, session))
 
         return handler
 
@@ -277,6 +413,8 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
         raw = await request.body()
         try:
             return json.loads(raw)
+        except RecursionError:
+            raise InputError("request body is nested too deeply", "body") from None
         except (ValueError, UnicodeDecodeError) as exc:
             raise InputError(f"request body is not valid JSON ({exc})", "body") from None
 
@@ -287,15 +425,15 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
             with s.studio.lock:
                 return s.studio.state(posed=posed)
 
-        return JSONResponse(await run_in_threadpool(work))
+        return json_answer(await run_in_threadpool(work))
 
     async def op(request: Request, s: Session):
         req = await json_body(request)
-        return JSONResponse(await run_in_threadpool(s.studio.apply, req))
+        return json_answer(await run_in_threadpool(s.studio.apply, req))
 
     async def status(_request: Request, s: Session):
         st = s.studio
-        return JSONResponse({"busy": st.busy, "rev": st.rev, "sessions": len(store)})
+        return json_answer({"busy": st.busy, "rev": st.rev, "sessions": len(store)})
 
     async def export(_request: Request, s: Session):
         data = await run_in_threadpool(s.studio.glb)
@@ -313,13 +451,13 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
             raise InputError("session file is not UTF-8 text", "session") from None
-        return JSONResponse(await run_in_threadpool(s.studio.load_session, text))
+        return json_answer(await run_in_threadpool(s.studio.load_session, text))
 
     async def import_(request: Request, s: Session):
         fmt = request.query_params.get("format")
         if fmt == "glb":
             data = await request.body()
-            return JSONResponse(await run_in_threadpool(s.studio.import_glb, data))
+            return json_answer(await run_in_threadpool(s.studio.import_glb, data))
         if fmt == "obj":
             req = await json_body(request)
             if not isinstance(req, dict) or not isinstance(req.get("obj"), str):
@@ -327,11 +465,11 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
             tgf = req.get("tgf")
             if tgf is not None and not isinstance(tgf, str):
                 raise InputError("tgf must be TGF text", "import")
-            return JSONResponse(await run_in_threadpool(s.studio.import_obj_tgf, req["obj"], tgf))
+            return json_answer(await run_in_threadpool(s.studio.import_obj_tgf, req["obj"], tgf))
         raise InputError("format must be 'glb' or 'obj'", "format")
 
     async def health(_request: Request):
-        return JSONResponse({"ok": True, "sessions": len(store), "static": (static_dir / "index.html").is_file()})
+        return json_answer({"ok": True, "sessions": len(store), "static": (static_dir / "index.html").is_file()})
 
     async def index(_request: Request):
         page = static_dir / "index.html"
@@ -365,19 +503,27 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
             routes.append(Mount("/static", app=FrontEnd(static_dir), name="static"))
         else:
             h = handlers[e.name]
-            routes.append(Route(e.route, endpoint(h) if e.session else h, methods=[e.method]))
+            routes.append(Route(e.route, endpoint(h, e.method == "POST") if e.session else h, methods=[e.method]))
     app = Starlette(routes=routes, lifespan=lifespan)
     app.state.store = store
-    return BodyLimitApp(app, store, max_body, max_upload)
+    return BodyLimitApp(app, store, max_body, max_upload, frozenset(host_name(h) for h in allowed_hosts))
 
 
 class BodyLimitApp(BodyLimit):
-    """The app behind its body limit, keeping ``.state.store`` reachable."""
+    """The app behind its checks (other sites: :func:`foreign`) and body limit, keeping ``.state.store`` reachable."""
 
-    def __init__(self, app, store, max_body, max_upload):
+    def __init__(self, app, store, max_body, max_upload, allowed_hosts: frozenset):
         super().__init__(app, max_body, max_upload)
         self.state = app.state
         self.store = store
+        self.allowed_hosts = allowed_hosts
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] == "http":
+            refused = foreign(scope, self.allowed_hosts)
+            if refused is not None:
+                return await _send_error(send, *refused)
+        return await super().__call__(scope, receive, send)
 
 
 def warm_up() -> None:

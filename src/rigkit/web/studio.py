@@ -13,7 +13,6 @@ Uploaded files are read from memory: nothing is written to disk.
 from __future__ import annotations
 
 import io
-import json
 import threading
 import time
 
@@ -25,8 +24,8 @@ from rigkit.io.gltf import read_glb, skeleton_from_glb
 from rigkit.io.meshes import read_mesh
 from rigkit.io.tgf import read_tgf
 from rigkit.sketch.model import RiggedModel
-from rigkit.sketch.session import dumps_session, replay
-from rigkit.web.protocol import MAX_SESSION_OPERATIONS, PageView, RequestError, encode_state, parse_op
+from rigkit.sketch.session import dumps_session, loads_session, replay
+from rigkit.web.protocol import MAX_COORD, MAX_SESSION_OPERATIONS, PageView, RequestError, encode_state, parse_op
 
 
 def _named(data, name: str):
@@ -45,10 +44,15 @@ class Studio:
         Makes an empty model (default: ``RiggedModel``, an 800 x 600 library
         canvas; the page's own canvas and camera are mapped onto it by
         :class:`~rigkit.web.protocol.PageView`).
+    max_session_bytes : int, optional
+        An import whose session file would be larger than this is refused, so
+        that every session the studio saves can be loaded back (the server
+        passes its ``max_upload``).
     """
 
-    def __init__(self, model_factory=RiggedModel):
+    def __init__(self, model_factory=RiggedModel, max_session_bytes: int | None = None):
         self._factory = model_factory
+        self.max_session_bytes = max_session_bytes
         self.model = model_factory()
         self.lock = threading.Lock()
         self.rev = 0
@@ -79,11 +83,21 @@ class Studio:
 
     def _add_part(self, stroke, view):
         pv = PageView(view, self.model.canvas)
-        self.model.add_part(np.round(pv.to_library(stroke), 3).tolist(), view=pv.library_view)
+        self.model.add_part(self._library_stroke(pv, stroke), view=pv.library_view)
 
     def _cut(self, stroke, view):
         pv = PageView(view, self.model.canvas)
-        self.model.cut(np.round(pv.to_library(stroke), 3).tolist(), view=pv.library_view)
+        self.model.cut(self._library_stroke(pv, stroke), view=pv.library_view)
+
+    @staticmethod
+    def _library_stroke(pv: PageView, stroke) -> list:
+        """A page stroke in library pixels, refused when the view puts it absurdly far out (a tiny view.scale)."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            P = pv.to_library(stroke)
+        if not np.isfinite(P).all() or np.abs(P).max() > MAX_COORD:
+            raise RequestError(f"the stroke lies beyond {MAX_COORD:g} px of the model's canvas in this view "
+                               "(is view.scale or view.target extreme?)", "view")
+        return np.round(P, 3).tolist()
 
     def _merge(self, part, target, offset, snap, view):
         if part == target:
@@ -129,7 +143,7 @@ class Studio:
             raise RequestError("nothing to redo", "redo")
 
     def _clear(self):
-        self.model = self._factory()
+        self.model.clear()  # undoable; nothing to do on an empty model
 
     # ............................................................... files
     def glb(self) -> bytes:
@@ -146,10 +160,7 @@ class Studio:
 
     def load_session(self, text: str) -> dict:
         """Replace the model by a replayed session file (JSON text); unchanged on error."""
-        try:
-            data = json.loads(text)
-        except ValueError as exc:
-            raise RequestError(f"session file is not valid JSON ({exc})", "session") from None
+        data = loads_session(text, "session file")
         ops = data.get("operations") if isinstance(data, dict) else None
         if isinstance(ops, list) and len(ops) > MAX_SESSION_OPERATIONS:
             raise RequestError(f"session file has {len(ops)} operations; at most {MAX_SESSION_OPERATIONS} are replayed",
@@ -177,6 +188,12 @@ class Studio:
         new = self._factory()  # a new model: the current one is untouched on error
         for m, s, w in split_rig(mesh, skel, W):
             new.add_rig(m, s, w)
+        if self.max_session_bytes is not None:
+            size = len(dumps_session(new.to_session()).encode("utf-8"))
+            if size > self.max_session_bytes:
+                raise RequestError(
+                    f"this import's session file would be {size / 1e6:.1f} MB, more than the {self.max_session_bytes / 1e6:.1f} MB "
+                    "the studio loads back (max_upload); import a smaller mesh", "import")
         return self._replace(new)
 
     def _replace(self, model) -> dict:
@@ -186,6 +203,11 @@ class Studio:
             return self.state()
 
     # ............................................................... state
+    @property
+    def empty(self) -> bool:
+        """The session holds no work: no parts and nothing to undo."""
+        return not self.model.parts and not self.model.can_undo
+
     @property
     def n_parts(self) -> int:
         return len(self.model.parts)

@@ -1,0 +1,96 @@
+"""``rigkit quad``: rig-guided pure-quad remeshing (the quad mesh the field exists for)."""
+
+from __future__ import annotations
+
+from rigkit.cli.common import Progress, add_parser, add_settings, write_json
+from rigkit.core.errors import InputError
+from rigkit.core.rig import check_weights
+from rigkit.io import read_dmat, read_mesh, read_tgf, write_mesh
+from rigkit.io.atomic import write_bytes_atomic
+from rigkit.io.settings import load_params
+
+
+def register(sub):
+    p = add_parser(
+        sub,
+        "quad",
+        "Pure-quad, closed, manifold remesh whose quads follow the rig-guided field (OBJ quads, skinned GLB).",
+        "rigkit quad ../shared/data/rigs/arm/arm.obj ../shared/data/rigs/arm/arm.tgf "
+        "--weights ../shared/data/rigs/arm/arm-weights.dmat --faces 5000 -o out/arm-quad.obj "
+        "--glb out/arm-quad.glb --png --json out/arm-quad.json",
+    )
+    p.add_argument("mesh", help="closed triangle mesh of one piece (OBJ, OFF, PLY, STL)")
+    p.add_argument("rig", help="skeleton (libigl TGF)")
+    w = p.add_mutually_exclusive_group()
+    w.add_argument("--weights", metavar="W.dmat", help="skinning weights of MESH for the field (DMAT)")
+    p.add_argument("--skinning", choices=("bbw", "heat"), default="bbw",
+                   help="weights method for the field (without --weights) and for --glb (default: bbw)")
+    w.add_argument("--field", metavar="FIELD.rawfield",
+                   help="use this field (Directional raw field, as `rigkit field` writes it) instead of computing it")
+    p.add_argument("-o", "--output", required=True, metavar="OUT.obj", help="the quad mesh (OBJ keeps the quads)")
+    n = p.add_mutually_exclusive_group()
+    n.add_argument("--faces", type=int, metavar="N", help="target number of quads (default 5000; result within 5%%)")
+    n.add_argument("--edge-length", type=float, metavar="L", help="target quad edge length instead of a count")
+    add_settings(p, "QuadParams (faces, edge_length, tolerance, calibration_steps, iterations, smoothing)")
+    p.add_argument("--glb", metavar="OUT.glb", help="also write the quad mesh skinned (weights computed on it)")
+    p.add_argument("--png", action="store_true", help="also write OUT.png, a figure of the quads")
+    p.add_argument("--json", metavar="STATS.json", help="write statistics")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    # Deferred imports: the field and quad pipelines load only when the command runs (`rigkit --help` stays fast)
+    from rigkit.field.quad import QuadParams, rig_quad_mesh  # deferred, see above
+    from rigkit.io.directional import read_rawfield  # deferred, see above
+
+    if not str(args.output).lower().endswith(".obj"):
+        raise InputError("the quad mesh is written as OBJ (the format that keeps quads): give OUT.obj", args.output)
+    prog = Progress(["read", "field and quads", "output"], args.quiet, desc="quad")
+    try:
+        with prog.step("read"):
+            base = QuadParams()
+            if args.edge_length is not None:
+                base = base.replace(faces=0, edge_length=args.edge_length)
+            params = load_params(QuadParams, args.settings, base=base, faces=args.faces)
+            mesh = read_mesh(args.mesh)
+            skel = read_tgf(args.rig)
+            W = raw = None
+            if args.weights:
+                W = check_weights(read_dmat(args.weights), mesh.n_vertices, skel.n_bones, args.weights)
+            if args.field:
+                raw = read_rawfield(args.field)
+        with prog.step("field and quads"):
+            res = rig_quad_mesh(mesh, skel, raw=raw, W=W, skinning=args.skinning, params=params,
+                                field_source=args.field, skin_result=bool(args.glb), progress=prog)
+        with prog.step("output"):
+            figure = None
+            if args.png:
+                from rigkit.viz.quad import quad_figure  # deferred: matplotlib loads only with --png
+
+                figure = quad_figure(res.quad.V, res.quad.QF, title=f"{len(res.quad.QF)} quads")
+            qmesh = res.quad.mesh()
+            write_mesh(args.output, qmesh)
+            written = [args.output]
+            if args.glb:
+                from rigkit.io.gltf import write_glb  # deferred: pygltflib loads only with --glb
+
+                write_glb(args.glb, qmesh, skeleton=skel, W=res.W)
+                written.append(args.glb)
+            if figure is not None:
+                png = str(args.output)[:-4] + ".png"
+                write_bytes_atomic(png, figure)
+                written.append(png)
+            if args.json:
+                write_json(args.json, res.to_dict())
+                written.append(args.json)
+    finally:
+        prog.close()
+    if not args.quiet:
+        st = res.quad.stats
+        print(f"{args.output}: {st['quads']} quads (target {params.faces or 'by edge length'}), "
+              f"{st['irregular_vertices']} irregular vertices, {st['inverted_quads']} inverted, "
+              f"closed manifold: {st['closed_manifold']}, angle deviation {st['angle_deviation_mean_deg']:.2f} deg, "
+              f"Hausdorff {100 * st['hausdorff_rel']:.2f} % of the diagonal, {res.timings['total']:.1f} s")
+        for p in written:
+            print(f"  wrote {p}")
+    return 0

@@ -1,0 +1,533 @@
+"""From a position field to a pure-quad, closed, manifold mesh.
+
+1. **Collapse.** Every edge whose two lattice points are the same lattice
+   point (integer offset 0 after matching the two crosses) is collapsed:
+   the connected components of those edges are the new vertices, placed at
+   their mean lattice point; fine triangles with three distinct clusters
+   survive (the *quotient* triangle mesh).
+2. **Repair.** A quotient that is not a closed oriented 2-manifold (a side
+   used twice, a side without partner, a pinched vertex) or that has a
+   folded or flat triangle (signed area, against the fine face's normal,
+   below ``1e-3`` of its squared longest side) gets the clusters at the
+   defect split back into their fine vertices, which sit at their own
+   positions. The loop ends when nothing is wrong; the fine mesh itself is
+   the (valid) worst case, so the result is always a closed manifold.
+3. **Pair.** Triangles are merged two by two across their edges that run
+   diagonally to the cross field (the lattice has them where a unit cell was
+   split), in rounds of mutually best choices, keeping every vertex at
+   valence 3 or more (no doublets).
+4. **Split.** One Catmull-Clark step (topology only) turns every quad into
+   four and every left-over triangle into three quads: the result is pure
+   quad, closed and manifold, and its quads inherit the alignment.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+from rigkit.core.topology import half_edges
+from rigkit.field.quad.base import normalized, polygon_defects, project_tangent, rosy4_average
+from rigkit.field.quad.position import middle_point, unique_edges
+
+
+def lattice_offsets(V, N, Q, O, E, s: float) -> np.ndarray:
+    """Integer lattice offset from ``O[i]`` to ``O[j]`` for every edge ``(i, j)``, in ``i``'s cross.
+
+    Both lattices are rounded to the edge's middle point (as in
+    :mod:`~rigkit.field.quad.position`); ``j``'s integer coordinates are
+    turned into ``i``'s frame by the 90-degree turn that best matches ``q_j``
+    to ``i``'s cross.
+
+    Returns
+    -------
+    (e, 2) int array
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1.0, 0, 0]]); N = np.tile([0.0, 0, 1], (2, 1))
+    >>> Q = np.array([[1.0, 0, 0], [0.0, 1, 0]])  # the same cross, turned 90 degrees
+    >>> lattice_offsets(V, N, Q, V.copy(), np.array([[0, 1]]), 1.0).tolist()
+    [[1, 0]]
+    """
+    i, j = E[:, 0], E[:, 1]
+    T = np.cross(N, Q)
+    mid = middle_point(V[i], N[i], V[j], N[j])
+    di = mid - O[i]
+    ai = np.stack([np.rint((Q[i] * di).sum(1) / s), np.rint((T[i] * di).sum(1) / s)], 1)
+    oi = O[i] + s * (ai[:, :1] * Q[i] + ai[:, 1:] * T[i])
+    dj = oi - O[j]
+    aj = np.stack([np.rint((Q[j] * dj).sum(1) / s), np.rint((T[j] * dj).sum(1) / s)], 1)
+    # q_j ~ R^k q_i (R: 90-degree turn about n_i); then (x, y) in j's frame is R^k (x, y) in i's
+    c = np.stack([(Q[j] * Q[i]).sum(1), (Q[j] * T[i]).sum(1), -(Q[j] * Q[i]).sum(1), -(Q[j] * T[i]).sum(1)], 1)
+    k = np.argmax(c, axis=1)
+    x, y = -aj[:, 0], -aj[:, 1]  # offset from j's rounded point back to O[j] is -aj
+    for _ in range(3):  # rotate the k's that need it, one quarter turn at a time
+        turn = k > 0
+        x, y = np.where(turn, -y, x), np.where(turn, x, y)
+        k = k - turn
+    return np.stack([x + ai[:, 0], y + ai[:, 1]], 1).astype(np.int64)
+
+
+def collapse_labels(E: np.ndarray, offsets: np.ndarray, n: int) -> np.ndarray:
+    """Cluster of every vertex: components of the edges with zero lattice offset.
+
+    Examples
+    --------
+    >>> collapse_labels(np.array([[0, 1], [1, 2]]), np.array([[0, 0], [1, 0]]), 3).tolist()
+    [0, 0, 1]
+    """
+    z = (offsets == 0).all(axis=1)
+    G = sp.coo_matrix((np.ones(int(z.sum())), (E[z, 0], E[z, 1])), shape=(n, n))
+    return connected_components(G, directed=False)[1]
+
+
+def relabel(lab: np.ndarray) -> tuple[np.ndarray, int]:
+    """Labels renumbered ``0..k-1`` by the rank of their value; returns them and ``k``.
+
+    Examples
+    --------
+    >>> relabel(np.array([5, 2, 5]))[0].tolist()
+    [1, 0, 1]
+    """
+    u, inv = np.unique(lab, return_inverse=True)
+    return inv.astype(np.int64), len(u)
+
+
+def quotient(V, Fn, O, lab, n_clusters):
+    """Quotient triangles, cluster positions and the fine face of each quotient triangle.
+
+    Clusters of one vertex sit at the vertex, larger ones at their mean lattice point.
+    """
+    size = np.bincount(lab, minlength=n_clusters)
+    X = np.where((size[lab] > 1)[:, None], O, V)
+    P = np.stack([np.bincount(lab, weights=X[:, k], minlength=n_clusters) for k in range(3)], 1) / size[:, None]
+    L = lab[Fn]
+    keep = (L[:, 0] != L[:, 1]) & (L[:, 1] != L[:, 2]) & (L[:, 0] != L[:, 2])
+    return L[keep], P, np.flatnonzero(keep), size
+
+
+def face_defects(Fq, P, FN_src, nc):
+    """Quotient vertices at a topological defect or on a folded/flat triangle (see the module docstring)."""
+    bad = polygon_defects(Fq, nc)["bad_vertex"].copy()
+    e1 = P[Fq[:, 1]] - P[Fq[:, 0]]
+    e2 = P[Fq[:, 2]] - P[Fq[:, 0]]
+    signed = (np.cross(e1, e2) * FN_src).sum(1)
+    longest = np.maximum.reduce([(e1 * e1).sum(1), (e2 * e2).sum(1), ((e2 - e1) ** 2).sum(1)])
+    bad[Fq[signed <= FLAT * longest].ravel()] = True
+    return bad
+
+
+#: quotient edges shorter than this fraction of the lattice spacing are collapsed after the repair
+SHORT = 0.35
+
+#: a triangle whose signed area is below this fraction of its squared longest side counts as flat
+FLAT = 1e-3
+
+
+def collapse_and_repair(V, F, FN, O, E, offsets, s: float, max_rounds: int = 100):
+    """Steps 1 and 2 of the module docstring.
+
+    Parameters
+    ----------
+    V : (n, 3) float
+    F : (m, 3) int
+    FN : (m, 3) float
+        Unit normals of the fine faces (the reference orientation).
+    O : (n, 3) float
+        Lattice points.
+    E : (e, 2) int
+    offsets : (e, 2) int
+        From :func:`lattice_offsets`.
+    s : float
+        Lattice spacing; quotient edges shorter than ``SHORT * s`` are collapsed after the repair.
+
+    Returns
+    -------
+    Fq : (k, 3) int
+    P : (c, 3) float
+    lab : (n,) int
+        The quotient vertex of each fine vertex.
+    splits : int
+        Clusters split back during the repair.
+    """
+    n = len(V)
+    lab, nc = relabel(collapse_labels(E, offsets, n))
+    splits = 0
+    for rnd in range(max_rounds):
+        Fq, P, src, size = quotient(V, F, O, lab, nc)
+        bad = face_defects(Fq, P, FN[src], nc) & (size > 1)  # only clusters can be split
+        if not bad.any():
+            break
+        if rnd == 0:  # give the first repair room: the clusters around a defect go too
+            ring = np.zeros(nc, bool)
+            hit = bad[Fq].any(axis=1)
+            ring[Fq[hit].ravel()] = True
+            bad |= ring & (size > 1)
+        splits += int(bad.sum())
+        lab = np.where(bad[lab], nc + np.arange(n), lab)
+        lab, nc = relabel(lab)
+    else:  # pragma: no cover - the fine mesh: always valid
+        return F.copy(), V.copy(), np.arange(n), splits
+    z = (offsets == 0).all(axis=1) & (lab[E[:, 0]] != lab[E[:, 1]])
+    cand = E[z]
+    order = np.argsort(np.linalg.norm(O[cand[:, 0]] - O[cand[:, 1]], axis=1), kind="stable")
+    Fq, P, lab = recollapse(Fq, P, FN[src], lab, V, cand[order])
+    # then the quotient's edges much shorter than a lattice cell (slivers left by the repair), shortest first
+    src = first_face(Fq, F, lab)
+    Eq = unique_edges(Fq.ravel(), Fq[:, [1, 2, 0]].ravel(), len(P))
+    length = np.linalg.norm(P[Eq[:, 0]] - P[Eq[:, 1]], axis=1)
+    short = np.flatnonzero(length < SHORT * s)
+    rep = np.zeros(len(P), np.int64)
+    rep[lab] = np.arange(n)
+    cand = rep[Eq[short[np.argsort(length[short], kind="stable")]]]
+    Fq, P, lab = recollapse(Fq, P, FN[src], lab, V, cand)
+    # every cluster to the fine vertex of it nearest its lattice point (on the surface, on the right side of
+    # thin parts), except where that folds a triangle
+    nq = len(P)
+    size = np.bincount(lab, minlength=nq)
+    L = np.stack([np.bincount(lab, weights=O[:, k], minlength=nq) for k in range(3)], 1) / size[:, None]
+    dist = np.linalg.norm(V - L[lab], axis=1)
+    order = np.lexsort((dist, lab))
+    first = order[np.r_[True, lab[order][1:] != lab[order][:-1]]]
+    L = V[first]
+    src = first_face(Fq, F, lab)
+    move = size > 1
+    for _ in range(10):
+        X = np.where(move[:, None], L, P)
+        bad = face_defects(Fq, X, FN[src], nq) & move
+        if not bad.any():
+            break
+        move &= ~bad
+    return Fq, np.where(move[:, None], L, P), lab, splits
+
+
+def first_face(Fq, F, lab):
+    """A fine face that maps onto each quotient triangle (for its reference normal)."""
+    nq = int(lab.max()) + 1
+    def key(T):
+        r = np.argmin(T, axis=1)  # rotate so that the smallest index comes first (orientation kept)
+        T = np.take_along_axis(T, (r[:, None] + np.arange(3)) % 3, axis=1)
+        return (T[:, 0] * nq + T[:, 1]) * nq + T[:, 2]
+    kf = key(lab[F])
+    order = np.argsort(kf)
+    pos = np.clip(np.searchsorted(kf[order], key(Fq)), 0, len(F) - 1)
+    return order[pos]
+
+
+def recollapse(Fq, P, FNq, lab, V, cand):
+    """Collapse the edges ``cand`` (fine vertex pairs) one at a time where the result stays a valid manifold.
+
+    A collapse of quotient edge ``(a, b)`` is made only if it passes the link
+    condition (the two vertices share exactly the two opposite vertices of
+    their two common triangles), leaves those opposite vertices at valence 3
+    or more, and folds or flattens no triangle, with the merged vertex at the
+    mean of its fine vertices' positions ``V``. This loop runs over the edges
+    of the repaired spots only (a few per cent of the mesh).
+    """
+    nc = len(P)
+    size = np.bincount(lab, minlength=nc).astype(float)
+    Psum = np.stack([np.bincount(lab, weights=V[:, k], minlength=nc) for k in range(3)], 1)
+    faces = [list(f) for f in Fq.tolist()]
+    alive = [True] * len(faces)
+    fnorm = FNq.tolist()
+    pos = P.tolist()
+    vf = [set() for _ in range(nc)]
+    for k, f in enumerate(faces):
+        for v in f:
+            vf[v].add(k)
+    parent = list(range(nc))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    def ring(v):
+        return {u for k in vf[v] for u in faces[k]} - {v}
+
+    for i, j in cand.tolist():
+        a, b = find(int(lab[i])), find(int(lab[j]))
+        if a == b:
+            continue
+        shared = vf[a] & vf[b]
+        if len(shared) != 2:
+            continue
+        opp = {u for k in shared for u in faces[k]} - {a, b}
+        if len(opp) != 2 or (ring(a) & ring(b)) != opp or any(len(vf[u]) <= 3 for u in opp):
+            continue
+        w = size[a] + size[b]
+        p = ((Psum[a] + Psum[b]) / w).tolist()
+        ok = True
+        for k in (vf[a] | vf[b]) - shared:
+            x = [p if (u == a or u == b) else pos[u] for u in faces[k]]
+            e1 = [x[1][t] - x[0][t] for t in range(3)]
+            e2 = [x[2][t] - x[0][t] for t in range(3)]
+            c = (e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0])
+            nrm = fnorm[k]
+            sa = c[0] * nrm[0] + c[1] * nrm[1] + c[2] * nrm[2]
+            l3 = [x[2][t] - x[1][t] for t in range(3)]
+            longest = max(sum(t * t for t in e1), sum(t * t for t in e2), sum(t * t for t in l3))
+            if sa <= FLAT * longest:
+                ok = False
+                break
+        if not ok:
+            continue
+        for k in shared:
+            alive[k] = False
+            for u in faces[k]:
+                vf[u].discard(k)
+        for k in vf[b]:
+            faces[k] = [a if u == b else u for u in faces[k]]
+        vf[a] |= vf[b]
+        vf[b] = set()
+        parent[b] = a
+        size[a] = w
+        Psum[a] = Psum[a] + Psum[b]
+        pos[a] = p
+    root = np.array([find(x) for x in range(nc)])
+    keep_f = np.flatnonzero(alive)
+    used, inv = np.unique(root, return_inverse=True)
+    Fn = inv[np.array([faces[k] for k in keep_f], dtype=np.int64).reshape(-1, 3)] if len(keep_f) else np.zeros((0, 3), int)
+    Pn = np.array(pos)[used]
+    return Fn, Pn, inv[lab]
+
+
+def edge_diagonality(P, NV, QV, a, b) -> np.ndarray:
+    """Angle in degrees (0..45) between each edge ``(a, b)`` and the nearest cross direction, mean of both ends.
+
+    Examples
+    --------
+    >>> P = np.array([[0.0, 0, 0], [1.0, 1, 0]]); NV = np.tile([0.0, 0, 1], (2, 1)); QV = np.tile([1.0, 0, 0], (2, 1))
+    >>> float(np.round(edge_diagonality(P, NV, QV, np.array([0]), np.array([1]))[0], 6))
+    45.0
+    """
+    d = P[b] - P[a]
+    out = np.zeros(len(a))
+    for v in (a, b):
+        t = project_tangent(d, NV[v])
+        th = np.degrees(np.arctan2((t * np.cross(NV[v], QV[v])).sum(1), (t * QV[v]).sum(1)))
+        r = np.mod(th, 90.0)
+        out += 45.0 - np.abs(r - 45.0)
+    return out / 2.0
+
+
+def pair_triangles(Fq, P, NV, QV):
+    """Step 3: merge triangle pairs across diagonal edges; returns quads (q, 4) and left-over triangles (t, 3).
+
+    A first pass merges only across edges at least 22.5 degrees off the cross
+    whose four outer sides are within 25 degrees of it; a second pass merges
+    what is left wherever the quad's corners stay within 40..140 degrees.
+
+    Examples
+    --------
+    Two triangles of a unit square split along its diagonal become one quad:
+
+    >>> P = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    >>> NV = np.tile([0.0, 0, 1], (4, 1)); QV = np.tile([1.0, 0, 0], (4, 1))
+    >>> quads, tris = pair_triangles(np.array([[0, 1, 2], [0, 2, 3]]), P, NV, QV)
+    >>> quads.tolist(), len(tris)  # the corners' valence is below 3 here, so this example lifts nothing else
+    ([], 2)
+    """
+    m = len(Fq)
+    nq = len(P)
+    he = half_edges(Fq)  # h = b * m + f: from Fq[f, b] to Fq[f, b + 1]
+    a, b = he[:, 0], he[:, 1]
+    key = a * nq + b
+    order = np.argsort(key)
+    pos = np.clip(np.searchsorted(key[order], b * nq + a), 0, len(key) - 1)
+    twin = order[pos]
+    face = np.arange(3 * m) % m
+    blk = np.arange(3 * m) // m
+    h = np.flatnonzero(a < b)  # one half-edge per undirected edge
+    t = twin[h]
+    f, g = face[h], face[t]
+    c = Fq[f, (blk[h] + 2) % 3]  # opposite corners
+    dd = Fq[g, (blk[t] + 2) % 3]
+    ea, eb = a[h], b[h]
+    diag = edge_diagonality(P, NV, QV, ea, eb)
+    sides = np.stack([edge_diagonality(P, NV, QV, x, y) for x, y in ((eb, c), (c, ea), (ea, dd), (dd, eb))], 1)
+    # corners of the quad (a, d, b, c): angle at each in [35, 145] degrees
+    quad = np.stack([ea, dd, eb, c], 1)
+    Xq = P[quad]
+    u = normalized((np.roll(Xq, -1, axis=1) - Xq).reshape(-1, 3)).reshape(-1, 4, 3)
+    w = normalized((np.roll(Xq, 1, axis=1) - Xq).reshape(-1, 3)).reshape(-1, 4, 3)
+    cosang = (u * w).sum(2)
+    convex = ((np.cross(u, w) * NV[quad]).sum(2) > 0).all(1)
+    valid = convex & (c != dd)
+    strict = valid & (diag >= 22.5) & (sides.max(1) <= 25.0) & (np.abs(cosang) <= np.cos(np.radians(35.0))).all(1)
+    loose = valid & (np.abs(cosang) <= np.cos(np.radians(40.0))).all(1)
+    deg = np.bincount(np.concatenate([ea, eb]), minlength=nq)
+    free = np.ones(m, bool)
+    merged = np.zeros(len(h), bool)
+    for ok, score in ((strict, diag - sides.mean(1)), (loose, -np.abs(cosang).max(1) - sides.mean(1) / 45.0)):
+        match_rounds(np.flatnonzero(ok), score, f, g, ea, eb, deg, free, merged)
+    for _ in range(6):
+        if not augment(loose, f, g, ea, eb, deg, free, merged):
+            break
+    quads = quad[merged]
+    tris = Fq[free]
+    return quads, tris
+
+
+def augment(ok, f, g, ea, eb, deg, free, merged) -> int:
+    """One round of augmenting paths of length three: free triangle ``t``, quad ``(x, y)``, free triangle ``u``.
+
+    Where ``t - x`` and ``y - u`` are mergeable edges, the quad ``x y`` is
+    split and ``t x``, ``y u`` are merged instead: one more quad, one
+    triangle pair fewer left over. Updates the arrays in place; returns the
+    number of paths taken.
+    """
+    m, nq = len(free), len(deg)
+    partner = np.full(m, -1)
+    medge = np.full(m, -1)
+    e = np.flatnonzero(merged)
+    partner[f[e]], partner[g[e]] = g[e], f[e]
+    medge[f[e]], medge[g[e]] = e, e
+    c = np.flatnonzero(ok & (free[f] != free[g]) & (deg[ea] > 3) & (deg[eb] > 3))
+    if len(c) == 0:
+        return 0
+    t = np.where(free[f[c]], f[c], g[c])  # the free side
+    x = np.where(free[f[c]], g[c], f[c])
+    keep = partner[x] >= 0
+    c, t, x = c[keep], t[keep], x[keep]
+    # second edges: from the quad's other face y to a free triangle, one per y
+    y_of = partner[x]
+    order = np.argsort(x, kind="stable")
+    xs = x[order]
+    at = np.searchsorted(xs, y_of)
+    at = np.minimum(at, len(xs) - 1)
+    has = xs[at] == y_of
+    c2 = np.where(has, c[order][at], -1)
+    u = np.where(has, t[order][at], -1)
+    sel = has & (u != t)
+    c1, c2, t, x, u, y = c[sel], c2[sel], t[sel], x[sel], u[sel], y_of[sel]
+    if len(c1) == 0:
+        return 0
+    qe = medge[x]
+    # conflicts (mirrored paths, shared faces): a path is taken if it is the first to claim each of its faces
+    k = np.arange(len(c1))
+    first = np.full(m, len(c1))
+    for faces in (t, x, y, u):
+        np.minimum.at(first, faces, k)
+    good = (first[t] == k) & (first[x] == k) & (first[y] == k) & (first[u] == k)
+    # valence: edges c1, c2 go, the quad's diagonal comes back
+    loss = np.bincount(np.concatenate([ea[c1[good]], eb[c1[good]], ea[c2[good]], eb[c2[good]]]), minlength=nq)
+    gain = np.bincount(np.concatenate([ea[qe[good]], eb[qe[good]]]), minlength=nq)
+    low = (deg - loss + gain) < 3
+    good &= ~low[ea[c1]] & ~low[eb[c1]] & ~low[ea[c2]] & ~low[eb[c2]]
+    c1, c2, qe, t, u = c1[good], c2[good], qe[good], t[good], u[good]
+    merged[qe] = False
+    merged[c1] = True
+    merged[c2] = True
+    free[t] = False
+    free[u] = False
+    for edges, sign in ((c1, -1), (c2, -1), (qe, 1)):
+        np.add.at(deg, ea[edges], sign)
+        np.add.at(deg, eb[edges], sign)
+    return len(c1)
+
+
+def match_rounds(cand, score, f, g, ea, eb, deg, free, merged, rounds: int = 12) -> None:
+    """Rounds of mutually best edge choices between free faces (updates ``deg``, ``free``, ``merged`` in place)."""
+    m, nq = len(free), len(deg)
+    for _ in range(rounds):
+        cand = cand[free[f[cand]] & free[g[cand]] & (deg[ea[cand]] > 3) & (deg[eb[cand]] > 3)]
+        if len(cand) == 0:
+            break
+        best = np.full(m, -np.inf)
+        np.maximum.at(best, f[cand], score[cand])
+        np.maximum.at(best, g[cand], score[cand])
+        win = cand[(best[f[cand]] == score[cand]) & (best[g[cand]] == score[cand])]
+        # ties: drop edges whose face another winner also claims
+        use = np.bincount(np.concatenate([f[win], g[win]]), minlength=m)
+        win = win[(use[f[win]] == 1) & (use[g[win]] == 1)]
+        # no vertex may drop below valence 3 in this round
+        loss = np.bincount(np.concatenate([ea[win], eb[win]]), minlength=nq)
+        low = (deg - loss) < 3
+        win = win[~low[ea[win]] & ~low[eb[win]]]
+        if len(win) == 0:
+            break
+        merged[win] = True
+        free[f[win]] = False
+        free[g[win]] = False
+        np.subtract.at(deg, ea[win], 1)
+        np.subtract.at(deg, eb[win], 1)
+
+
+def catmull_clark_split(quads: np.ndarray, tris: np.ndarray, P: np.ndarray, edge_points=None, centers=None):
+    """Step 4: every quad into 4 quads, every triangle into 3.
+
+    Parameters
+    ----------
+    quads : (q, 4) int
+    tris : (t, 3) int
+    P : (n, 3) float
+    edge_points : (keys, positions), optional
+        Positions of the new edge points, looked up by the sorted key
+        ``min * n + max`` of each side; default the side's midpoint.
+    centers : ((q, 3), (t, 3)) float, optional
+        Positions of the face points; default the polygon centroids.
+
+    Returns
+    -------
+    X : (n + sides + q + t, 3) float
+    QF : (4 q + 3 t, 4) int
+
+    Examples
+    --------
+    >>> P = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    >>> X, Q = catmull_clark_split(np.zeros((0, 4), int), np.array([[0, 1, 2]]), P)
+    >>> X.shape, Q.shape, Q[0].tolist()
+    ((7, 3), (3, 4), [0, 3, 6, 4])
+    """
+    nq = len(P)
+    polys = [(quads, 4), (tris, 3)]
+    sides = np.concatenate([np.stack([p.T.ravel(), np.roll(p, -1, axis=1).T.ravel()], 1) for p, _ in polys])
+    key = np.minimum(sides[:, 0], sides[:, 1]) * nq + np.maximum(sides[:, 0], sides[:, 1])
+    ukey, inv = np.unique(key, return_inverse=True)
+    ne = len(ukey)
+    Xe = 0.5 * (P[ukey // nq] + P[ukey % nq])
+    if edge_points is not None:
+        k, pos = edge_points
+        at = np.clip(np.searchsorted(k, ukey), 0, max(len(k) - 1, 0))
+        found = k[at] == ukey if len(k) else np.zeros(ne, bool)
+        Xe[found] = pos[at[found]]
+    out = []
+    off_side, off_face = 0, 0
+    for p, d in polys:
+        m = len(p)
+        ce = nq + ne + off_face + np.arange(m)
+        e = (nq + inv[off_side:off_side + d * m]).reshape(d, m).T  # e[f, k]: side from corner k to k + 1
+        for k in range(d):
+            out.append(np.stack([p[:, k], e[:, k], ce, e[:, (k - 1) % d]], 1))
+        off_side += d * m
+        off_face += m
+    if centers is None:
+        centers = [P[p].mean(axis=1) if len(p) else np.zeros((0, 3)) for p, _ in polys]
+    X = np.concatenate([P, Xe, *centers])
+    return X, np.concatenate(out).astype(np.int64)
+
+
+def fine_edge_points(Vf, E, lab, nq):
+    """Mean midpoint of the fine edges between every pair of adjacent clusters: (sorted keys ``min * nq + max``, positions).
+
+    These lie on the fine surface between the two clusters, which a straight
+    midpoint of a long edge across a thin part does not.
+    """
+    la, lb = lab[E[:, 0]], lab[E[:, 1]]
+    cross = la != lb
+    key = np.minimum(la, lb)[cross] * nq + np.maximum(la, lb)[cross]
+    mid = 0.5 * (Vf[E[cross, 0]] + Vf[E[cross, 1]])
+    ukey, inv = np.unique(key, return_inverse=True)
+    cnt = np.bincount(inv, minlength=len(ukey))
+    pos = np.stack([np.bincount(inv, weights=mid[:, k], minlength=len(ukey)) for k in range(3)], 1) / cnt[:, None]
+    return ukey, pos
+
+
+def vertex_crosses(lab, nc, N, Q, A):
+    """Normal and cross of every cluster, averaged from its fine vertices."""
+    NV = normalized(np.stack([np.bincount(lab, weights=N[:, k] * A, minlength=nc) for k in range(3)], 1))
+    return NV, rosy4_average(Q, lab, NV, A, nc)

@@ -1,0 +1,499 @@
+"""``quad_mesh``: a rig-guided field and a closed triangle mesh in, a pure-quad closed manifold mesh out.
+
+Stages (timed, reported to ``progress``): ``check`` (closed, manifold, one
+component), ``orientation`` (:mod:`~rigkit.field.quad.orientation`),
+``hierarchy`` (:func:`~rigkit.field.quad.position.build_hierarchy`),
+``position`` and ``extract`` (:mod:`~rigkit.field.quad.position`,
+:mod:`~rigkit.field.quad.extract`; repeated up to ``calibration_steps``
+times with the lattice spacing rescaled by ``sqrt(quads / target)`` until
+the count is within ``tolerance``), ``smooth`` (tangential Laplacian steps,
+each projected back onto the input; a step that would fold a quad is not
+taken) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
+
+The lattice spacing ``s`` is the side of the extracted (coarse) quads; the
+final split halves it, so the output's edges are about ``s / 2`` long and a
+surface of area ``A`` gets about ``4 A / s^2`` quads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+from rigkit.core.errors import InputError
+from rigkit.core.geometry import face_areas
+from rigkit.core.mesh import Mesh
+from rigkit.core.params import check_choice
+from rigkit.core.progress import ProgressFn, Stages
+from rigkit.core.skeleton import Skeleton
+from rigkit.core.topology import connected_components, fan_triangulate, is_closed_manifold
+from rigkit.field.pipeline import FieldResult, compute_rig_field
+from rigkit.field.polyvector import FieldParams
+from rigkit.field.quad.base import QuadParams, normalized, project_tangent
+from rigkit.field.quad.extract import (
+    catmull_clark_split,
+    collapse_and_repair,
+    fine_edge_points,
+    first_face,
+    lattice_offsets,
+    pair_triangles,
+    vertex_crosses,
+)
+from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at
+from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
+from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
+from rigkit.skinning import compute_weights
+
+#: fine vertices per coarse lattice point below which the input is subdivided first
+MIN_FINE_PER_POINT = 6.0
+#: most rounds of :func:`untangle`
+UNTANGLE_ROUNDS = 60
+
+
+@dataclass(eq=False)
+class QuadResult:
+    """A quad mesh and how it was made.
+
+    Attributes
+    ----------
+    V : (k, 3) float
+        Quad mesh vertices.
+    QF : (q, 4) int
+        Quads, counter-clockwise seen from outside.
+    params : QuadParams
+    stats : dict
+        :func:`~rigkit.field.quad.metrics.quad_stats` of the result.
+    spacing : float
+        Lattice spacing of the extraction (output edges are about half of it).
+    calibration : list of (spacing, quads)
+        Every extraction tried.
+    coarse_quads, coarse_triangles : int
+        The extracted quad-dominant mesh before the split.
+    repaired_clusters : int
+        Clusters split back by the repair.
+    subdivided : int
+        Midpoint subdivisions of the input made before the solve.
+    timings : dict
+        Seconds per stage.
+    """
+
+    V: np.ndarray
+    QF: np.ndarray
+    params: QuadParams
+    stats: dict
+    spacing: float
+    calibration: list
+    coarse_quads: int
+    coarse_triangles: int
+    repaired_clusters: int
+    subdivided: int
+    timings: dict = field(default_factory=dict)
+
+    def mesh(self) -> Mesh:
+        """The result as a :class:`~rigkit.core.Mesh`: fan triangles for computation, the quads kept for OBJ output."""
+        F, owner = fan_triangulate(self.QF)
+        return Mesh(self.V, F, [q for q in self.QF], owner, source="quad mesh", check_degenerate=False)
+
+    def to_dict(self) -> dict:
+        """Statistics as a flat JSON-ready dict (what ``rigkit quad --json`` writes)."""
+        return {
+            **self.stats,
+            "target_quads": self.params.faces,
+            **{f"param_{k}": v for k, v in self.params.to_dict().items()},
+            "spacing": self.spacing,
+            "calibration": [[float(s), int(c)] for s, c in self.calibration],
+            "coarse_quads": self.coarse_quads,
+            "coarse_triangles": self.coarse_triangles,
+            "repaired_clusters": self.repaired_clusters,
+            "subdivided": self.subdivided,
+            "timings_s": self.timings,
+        }
+
+
+def check_input_mesh(V: np.ndarray, F: np.ndarray, source=None) -> None:
+    """Raise :class:`InputError` unless ``(V, F)`` is one closed, oriented, edge-manifold component.
+
+    Examples
+    --------
+    >>> V = np.eye(3).tolist() + [[0, 0, 0]]
+    >>> check_input_mesh(np.array(V), np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))
+    >>> check_input_mesh(np.array(V), np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2]]))
+    Traceback (most recent call last):
+    ...
+    rigkit.core.errors.InputError: the mesh is not closed (or not an oriented manifold): the quad mesher needs a closed surface; fill its holes first
+    """
+    if not is_closed_manifold(F):
+        raise InputError("the mesh is not closed (or not an oriented manifold): the quad mesher needs a closed "
+                         "surface; fill its holes first", source)
+    used = np.unique(F)
+    k, _ = connected_components(F, len(V))
+    k -= len(V) - len(used)  # isolated vertices are not surface components
+    if k > 1:
+        raise InputError(f"the mesh has {k} connected components; quad-mesh each one separately "
+                         "(rigkit.core.rig.split_rig splits a rigged mesh)", source)
+
+
+def midpoint_subdivide(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Split every triangle into four at its edge midpoints; returns ``V``, ``F`` and each new face's parent.
+
+    Examples
+    --------
+    >>> V2, F2, parent = midpoint_subdivide(np.eye(3), np.array([[0, 1, 2]]))
+    >>> V2.shape, F2.shape, parent.tolist()
+    ((6, 3), (4, 3), [0, 0, 0, 0])
+    """
+    n, m = len(V), len(F)
+    a = F.ravel()
+    b = F[:, [1, 2, 0]].ravel()
+    key = np.minimum(a, b) * n + np.maximum(a, b)
+    ukey, inv = np.unique(key, return_inverse=True)
+    Vm = 0.5 * (V[ukey // n] + V[ukey % n])
+    e = (n + inv).reshape(m, 3)  # e[f, k]: midpoint of side k -> k + 1
+    F2 = np.concatenate([np.stack([F[:, 0], e[:, 0], e[:, 2]], 1), np.stack([F[:, 1], e[:, 1], e[:, 0]], 1),
+                         np.stack([F[:, 2], e[:, 2], e[:, 1]], 1), e])
+    return np.concatenate([V, Vm]), F2, np.tile(np.arange(m), 4)
+
+
+def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5) -> np.ndarray:
+    """Tangential uniform-Laplacian smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
+
+    A step is kept only where it folds no quad (scaled Jacobian stays > 0.05
+    at every corner of the quads around a vertex); vertices of quads it would
+    fold keep their previous position. Then :func:`snap_features` puts back
+    tips the smoothing rounded off, and quads still folded (thin parts, where
+    a projection lands on the wrong side) are untangled by :func:`untangle`.
+    """
+    import igl  # deferred: libigl loads slowly; only the pipeline's last stages need its AABB tree
+
+    tree = igl.AABB()
+    tree.init(V, F)
+    a = QF.ravel()
+    b = np.roll(QF, -1, axis=1).ravel()
+    n = len(X)
+    Aj = sp.coo_matrix((np.ones(2 * len(a)), (np.r_[a, b], np.r_[b, a])), shape=(n, n)).tocsr()
+    Aj.data[:] = 1.0
+    deg = np.maximum(np.asarray(Aj.sum(1)).ravel(), 1.0)
+    _, f, X = closest_points(V, F, X, tree)
+
+    def folded_vertices(Y):
+        _, sj = corner_measures(Y, QF, surface_normals_at(V, F, Y, QF, tree))
+        hold = np.zeros(n, bool)
+        hold[QF[sj.min(axis=1) <= FOLD].ravel()] = True
+        return hold
+
+    for _ in range(steps):
+        before = folded_vertices(X)
+        FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
+        L = Aj @ X / deg[:, None] - X
+        _, f2, Y = closest_points(V, F, X + rate * project_tangent(L, FN), tree)
+        for _ in range(8):  # keep a step only where it folds nothing new
+            hold = folded_vertices(Y) & ~before & np.any(Y != X, axis=1)
+            if not hold.any():
+                break
+            Y[hold] = X[hold]
+            f2[hold] = f[hold]
+        X, f = Y, f2
+    X = snap_features(X, QF, V, F, tree)
+    return untangle(X, QF, V, F, Aj, deg, tree)
+
+
+def snap_features(X, QF, V, F, tree, rounds: int = 6, far: float = 0.2) -> np.ndarray:
+    """Pull quad vertices onto input vertices the quad mesh misses (tips that smoothing or the lattice cut off).
+
+    Each round, the input vertices farther than ``far`` times the mean quad
+    edge from the quad mesh are found; the nearest quad vertex of each takes
+    the position of the farthest of those that chose it, unless that takes
+    one of its quads' smallest scaled Jacobian below :data:`SNAP_KEEP` (and
+    lower than it was).
+    """
+    from scipy.spatial import cKDTree  # deferred: only this step needs a k-d tree
+
+    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    n = len(X)
+    for _ in range(rounds):
+        T, _ = fan_triangulate(QF)
+        d2, _, _ = closest_points(X, T, V)
+        miss = np.flatnonzero(d2 > (far * h) ** 2)
+        if len(miss) == 0:
+            break
+        _, near = cKDTree(X).query(V[miss])
+        order = np.lexsort((d2[miss], near))  # per quad vertex, the farthest missed input vertex last
+        last = np.r_[near[order][1:] != near[order][:-1], True]
+        pick, src = near[order][last], miss[order][last]
+        ok = np.ones(len(pick), bool)
+        sj0 = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))[1].min(axis=1)
+        for _ in range(10):  # drop the moves that spoil a quad, until what is left spoils nothing
+            Y = X.copy()
+            Y[pick[ok]] = V[src[ok]]
+            _, sj = corner_measures(Y, QF, surface_normals_at(V, F, Y, QF, tree))
+            bad = np.zeros(n, bool)
+            bad[QF[(sj.min(axis=1) <= SNAP_KEEP) & (sj.min(axis=1) < sj0)].ravel()] = True
+            if not (ok & bad[pick]).any():
+                break
+            ok &= ~bad[pick]
+        else:
+            ok[:] = False
+        if not ok.any():
+            break
+        X = X.copy()
+        X[pick[ok]] = V[src[ok]]
+    return X
+
+
+#: a quad corner with a scaled Jacobian at or below this counts as folded while smoothing
+FOLD = 0.05
+#: a snap to a missed tip is kept only if every quad it moves keeps its smallest scaled Jacobian above this
+SNAP_KEEP = 0.25
+
+
+def untangle(X, QF, V, F, Aj, deg, tree, rounds: int = UNTANGLE_ROUNDS) -> np.ndarray:
+    """Move the vertices of folded quads, an independent set at a time, to the best of a few candidate positions.
+
+    Candidates per vertex: where it is, 1/4 ... 1 of the way to the mean of
+    its neighbours, the mean of its quads' centres and halfway there, each
+    projected onto the input; the one with the largest smallest scaled
+    Jacobian over the vertex's quads wins if it beats the current position.
+    """
+    n = len(X)
+    qk = np.repeat(np.arange(len(QF)), 4)
+    qc = np.tile(np.arange(4), len(QF))
+    qv = QF.ravel()
+    rng = np.random.default_rng(0)
+    prio = rng.random(n)
+    cnt = np.bincount(qv, minlength=n).astype(float)
+    for _ in range(rounds):
+        SN = surface_normals_at(V, F, X, QF, tree)
+        _, sj = corner_measures(X, QF, SN)
+        qmin = sj.min(axis=1)
+        bad_q = qmin <= 0
+        if not bad_q.any():
+            break
+        flagged = np.zeros(n, bool)
+        flagged[QF[bad_q].ravel()] = True
+        # also their neighbours' quads: a fold is often fixed by moving a vertex next to it
+        flagged[QF[np.isin(QF, np.flatnonzero(flagged)).any(axis=1)].ravel()] = True
+        pm = np.where(flagged, prio, -1.0)
+        qmax = pm[QF].max(axis=1)
+        vmax = np.full(n, -1.0)
+        np.maximum.at(vmax, qv, qmax[qk])
+        sel = flagged & (pm >= vmax)
+        R = Aj @ X / deg[:, None]
+        centres = X[QF].mean(axis=1)
+        C = np.stack([np.bincount(qv, weights=centres[qk, k], minlength=n) for k in range(3)], 1) / np.maximum(cnt, 1)[:, None]
+        cands = [X] + [X + t * (R - X) for t in (0.25, 0.5, 0.75, 1.0)] + [C, 0.5 * (X + C)]
+        inc = sel[qv]
+        ik, ic, iv = qk[inc], qc[inc], qv[inc]
+        best = np.full(n, -np.inf)
+        best_pos = X.copy()
+        for j, Y in enumerate(cands):
+            if j:
+                Y = X.copy()
+                Y[sel] = closest_points(V, F, cands[j][sel], tree)[2]
+            Xq = X[QF[ik]]
+            Xq[np.arange(len(ik)), ic] = Y[iv]
+            _, sjq = corner_measures(Xq.reshape(-1, 3), np.arange(4 * len(ik)).reshape(-1, 4), SN[ik])
+            score = np.full(n, np.inf)
+            np.minimum.at(score, iv, sjq.min(axis=1))
+            better = sel & (score > best + 1e-12)
+            best[better] = score[better]
+            best_pos[better] = Y[better]
+        X = best_pos
+    return X
+
+
+def next_spacing(tried: list, target: int) -> float:
+    """The next lattice spacing to try, from the ``(spacing, quads)`` pairs tried so far.
+
+    Once two tries bracket the target, interpolate log-linearly between the
+    closest bracketing pair; until then scale the last spacing by
+    ``sqrt(quads / target)`` (quads grow as ``1 / spacing^2``).
+
+    Examples
+    --------
+    >>> round(next_spacing([(1.0, 400)], 100), 6)
+    2.0
+    >>> round(next_spacing([(1.0, 400), (2.0, 50)], 100), 4)
+    1.5874
+    """
+    s, c = tried[-1]
+    above = [(si, ci) for si, ci in tried if ci > target]
+    below = [(si, ci) for si, ci in tried if ci <= target]
+    if not above or not below:
+        return float(s * np.sqrt(c / target))
+    s0, c0 = min(above, key=lambda t: t[1])
+    s1, c1 = max(below, key=lambda t: t[1])
+    if c0 == c1:  # pragma: no cover - counts equal on both sides cannot happen (c0 > target >= c1)
+        return float(np.sqrt(s0 * s1))
+    w = (np.log(c0) - np.log(target)) / (np.log(c0) - np.log(c1))
+    return float(np.exp(np.log(s0) + w * (np.log(s1) - np.log(s0))))
+
+
+def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source=None,
+              progress: ProgressFn = None) -> QuadResult:
+    """Pure-quad, closed, manifold mesh of ``mesh`` whose quads follow the 4-direction field ``raw``.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        Closed, oriented, edge-manifold triangle mesh of one component.
+    raw : (m, k, 3) float
+        Field vectors per face (``FieldResult.raw``, or
+        :func:`rigkit.io.directional.read_rawfield`).
+    params : QuadParams, optional
+    field_source : str, optional
+        Named in errors about ``raw`` (the field file).
+    progress : callable(str), optional
+
+    Returns
+    -------
+    QuadResult
+
+    Raises
+    ------
+    InputError
+        An open, non-manifold or multi-component mesh, or a field that does
+        not match the mesh.
+    """
+    params = QuadParams() if params is None else params
+    st = Stages(progress)
+    V, F = mesh.V, mesh.F
+    with st.stage("check"):
+        check_input_mesh(V, F, mesh.source)
+        raw = np.asarray(raw, dtype=np.float64)
+        area = float(face_areas(V, F).sum())
+        target = params.faces if params.faces > 0 else max(24, int(round(area / params.edge_length ** 2)))
+        s = 2.0 * np.sqrt(area / target)
+    with st.stage("orientation"):
+        N, Q = vertex_cross_field(V, F, raw, field_source)
+        Vf, Ff, rawf = V, F, raw
+        subdivided = 0
+        while len(Vf) < MIN_FINE_PER_POINT * target / 4.0 and subdivided < 3:
+            Vf, Ff, parent = midpoint_subdivide(Vf, Ff)
+            rawf = rawf[parent]
+            subdivided += 1
+        if subdivided:
+            N, Q = vertex_cross_field(Vf, Ff, rawf, field_source)
+    with st.stage("hierarchy"):
+        FN = normalized(np.cross(Vf[Ff[:, 1]] - Vf[Ff[:, 0]], Vf[Ff[:, 2]] - Vf[Ff[:, 0]]))
+        A = np.bincount(Ff.ravel(), weights=np.repeat(face_areas(Vf, Ff) / 3.0, 3), minlength=len(Vf))
+        E = unique_edges(Ff.ravel(), Ff[:, [1, 2, 0]].ravel(), len(Vf))
+        if params.orientation_smoothing > 0:
+            h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
+            Q = smooth_crosses(N, Q, E, A, int(np.ceil((params.orientation_smoothing * s / h) ** 2)))
+        levels, parents = build_hierarchy(Level(Vf, N, Q, A, E))
+    best = None
+    calibration = []
+    for step in range(params.calibration_steps):
+        st.start("position")
+        st.report(f"position field {step + 1}: spacing {s:.4g}")
+        O = position_field(levels, parents, s, params.iterations)
+        st.stop()
+        with st.stage("extract"):
+            off = lattice_offsets(Vf, N, Q, O, E, s)
+            Fq, P, lab, splits = collapse_and_repair(Vf, Ff, FN, O, E, off, s)
+            NV, QV = vertex_crosses(lab, len(P), N, Q, A)
+            quads, tris = pair_triangles(Fq, P, NV, QV)
+            count = 4 * len(quads) + 3 * len(tris)
+        calibration.append((s, count))
+        err = abs(count / target - 1.0)
+        if best is None or err < best[0]:
+            best = (err, s, quads, tris, P, splits, lab)
+        if err <= params.tolerance:
+            break
+        s = next_spacing(calibration, target)
+    err, s, quads, tris, P, splits, lab = best
+    with st.stage("smooth"):
+        ek, epos = fine_edge_points(Vf, E, lab, len(P))
+        nq = len(P)
+        diag = np.minimum(quads[:, 0], quads[:, 2]) * nq + np.maximum(quads[:, 0], quads[:, 2])
+        qc = epos[np.clip(np.searchsorted(ek, diag), 0, len(ek) - 1)]
+        tc = Vf[Ff[first_face(tris, Ff, lab)]].mean(axis=1)
+        X, QF = catmull_clark_split(quads, tris, P, (ek, epos), (qc, tc))
+        used, QF = np.unique(QF, return_inverse=True)  # drop clusters left on no face
+        X, QF = X[used], QF.reshape(-1, 4)
+        X = smooth_on_surface(X, QF, V, F, params.smoothing)
+    with st.stage("metrics"):
+        stats = quad_stats(X, QF, V, F, raw)
+    return QuadResult(V=X, QF=QF, params=params, stats=stats, spacing=s, calibration=calibration,
+                      coarse_quads=len(quads), coarse_triangles=len(tris), repaired_clusters=splits,
+                      subdivided=subdivided, timings=st.finish())
+
+
+def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning: str = "bbw",
+                  field_params: FieldParams | None = None, params: QuadParams | None = None,
+                  field_source=None, skin_result: bool = False, progress: ProgressFn = None) -> RigQuadResult:
+    """Rig-guided quad mesh: the field (computed, or given as ``raw``), the quads, optionally their skinning weights.
+
+    Parameters
+    ----------
+    mesh : Mesh
+    skeleton : Skeleton
+    raw : (m, k, 3) float, optional
+        A field read from a file (:func:`rigkit.io.directional.read_rawfield`);
+        ``None`` computes the rig-guided field (:func:`rigkit.field.compute_rig_field`).
+    W : (n, b) float, optional
+        Weights of the input mesh for the field; ``None`` computes them with ``skinning``.
+    skinning : {"bbw", "heat"}
+        Weight method for the field (when ``W`` is None) and for the quad mesh.
+    field_params : FieldParams, optional
+    params : QuadParams, optional
+    field_source : str, optional
+        The field file, named in errors.
+    skin_result : bool
+        Also compute skinning weights on the quad mesh's triangulation.
+    progress : callable(str), optional
+
+    Returns
+    -------
+    RigQuadResult
+    """
+    check_choice("skinning", skinning, ("bbw", "heat"))
+    check_input_mesh(mesh.V, mesh.F, mesh.source)  # before the (slower) weights and field
+    st = Stages(progress)
+    field_res = None
+    with st.stage("field"):
+        if raw is None:
+            field_res = compute_rig_field(mesh, skeleton, W=W, skinning=skinning, params=field_params,
+                                          progress=progress)
+            raw = field_res.raw
+    with st.stage("quad"):
+        quad = quad_mesh(mesh, raw, params, field_source=field_source, progress=progress)
+    Wq = None
+    if skin_result:
+        with st.stage("skinning"):
+            Wq = compute_weights(quad.mesh(), skeleton, skinning, progress=progress).W
+    return RigQuadResult(quad=quad, field=field_res, W=Wq, timings=st.finish())
+
+
+@dataclass(eq=False)
+class RigQuadResult:
+    """What :func:`rig_quad_mesh` returns.
+
+    Attributes
+    ----------
+    quad : QuadResult
+    field : FieldResult or None
+        ``None`` when the field was given.
+    W : (k, b) float or None
+        Weights of the quad mesh's vertices (``skin_result=True``).
+    timings : dict
+        Seconds for ``field``, ``quad``, ``skinning`` and ``total``.
+    """
+
+    quad: QuadResult
+    field: FieldResult | None
+    W: np.ndarray | None
+    timings: dict
+
+    def to_dict(self) -> dict:
+        """The quad statistics, the field's singularity count and the timings (``rigkit quad --json``)."""
+        out = self.quad.to_dict()
+        out["field"] = "given" if self.field is None else "computed"
+        if self.field is not None:
+            out["field_singularities"] = self.field.sings.count
+            out["field_time_s"] = self.field.time_field_s
+            out["weights_time_s"] = self.field.time_weights_s
+        out["pipeline_timings_s"] = self.timings
+        return out

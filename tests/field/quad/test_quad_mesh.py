@@ -1,0 +1,138 @@
+"""The quad mesher end to end: topology and geometry guarantees, field alignment, input errors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rigkit.core import Mesh
+from rigkit.core.errors import InputError
+from rigkit.field.quad import QuadParams, quad_mesh
+from rigkit.field.quad.base import polygon_defects
+from tests.field.quad.conftest import capsule
+
+
+def check_valid(q, target, tol=0.05):
+    """What every output must be: pure quad, closed, manifold, no doublet, no inverted quad, about target quads."""
+    s = q.stats
+    assert q.QF.shape[1] == 4
+    d = polygon_defects(q.QF, len(q.V))
+    assert d["open_edges"] == d["duplicate_edges"] == d["pinched_vertices"] == 0
+    assert s["closed_manifold"] and s["inverted_quads"] == 0 and s["valence_2"] == 0
+    assert s["scaled_jacobian_min"] > 0
+    assert abs(s["quads"] / target - 1) <= tol, s["quads"]
+    # every vertex is used and the Euler characteristic is the input's (sphere: 2)
+    assert np.array_equal(np.unique(q.QF), np.arange(len(q.V)))
+    E = len(q.QF) * 2
+    assert len(q.V) - E + len(q.QF) == 2
+    assert np.isfinite(q.V).all()
+
+
+def tube_deviation(q, zmax):
+    """Degrees between each side on the tube part (|z| < zmax) and the nearer of axis and circumference."""
+    X, QF = q.V, q.QF
+    a, b = QF.ravel(), np.roll(QF, -1, 1).ravel()
+    mid, d = 0.5 * (X[a] + X[b]), X[b] - X[a]
+    sel = np.abs(mid[:, 2]) < zmax
+    ang = np.degrees(np.arccos(np.clip(np.abs(d[sel, 2]) / np.linalg.norm(d[sel], axis=1), 0, 1)))
+    return np.minimum(ang, 90 - ang)
+
+
+@pytest.mark.parametrize("target", [600, 1500])
+def test_capsule_quads_follow_the_tube(capsule_case, target):
+    mesh, _, field = capsule_case
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=target))
+    check_valid(q, target)
+    dev = tube_deviation(q, zmax=0.6)  # away from the caps (the tube is |z| < 0.75)
+    assert dev.mean() < 3.0 and np.percentile(dev, 90) < 6.0
+    # the field decides: the same mesher with the field turned 45 degrees gives quads 45 degrees off the axis
+    N = np.cross(mesh.V[mesh.F[:, 1]] - mesh.V[mesh.F[:, 0]], mesh.V[mesh.F[:, 2]] - mesh.V[mesh.F[:, 0]])
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    u = field.raw[:, 0]
+    turned = (u + np.cross(N, u)) / np.sqrt(2)
+    q45 = quad_mesh(mesh, np.stack([turned, np.cross(N, turned)], 1), QuadParams(faces=target))
+    check_valid(q45, target)
+    assert tube_deviation(q45, zmax=0.6).mean() > 30.0
+
+
+def test_irregular_vertices_sit_at_the_field_singularities(capsule_case):
+    mesh, _, field = capsule_case
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=1500))
+    X, QF = q.V, q.QF
+    val = np.bincount(np.concatenate([QF.ravel(), np.roll(QF, -1, 1).ravel()]), minlength=len(X)) // 2
+    irregular = X[val != 4]
+    sing = mesh.V[field.sings.vertices]
+    # the capsule's field has its singularities on the caps; so do the irregular vertices, nearly all
+    assert (np.abs(sing[:, 2]) > 0.75).all()
+    assert np.mean(np.abs(irregular[:, 2]) > 0.6) > 0.8
+    # and every singularity has an irregular vertex near it (within two quad edges)
+    edge = np.linalg.norm(X[QF[:, 1]] - X[QF[:, 0]], axis=1).mean()
+    dist = np.linalg.norm(sing[:, None] - irregular[None], axis=2).min(1)
+    assert (dist < 2.5 * edge).all()
+
+
+def test_edge_length_target_sets_the_size(capsule_case):
+    mesh, _, field = capsule_case
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=0, edge_length=0.06))
+    X, QF = q.V, q.QF
+    mean_edge = np.linalg.norm(X[QF] - X[np.roll(QF, -1, 1)], axis=2).mean()
+    assert 0.06 * 0.85 < mean_edge < 0.06 * 1.15
+    check_valid(q, q.stats["quads"])
+
+
+def test_result_mesh_keeps_quads_for_obj(capsule_case, tmp_path):
+    from rigkit.io import read_mesh, write_mesh
+
+    mesh, _, field = capsule_case
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=600))
+    m = q.mesh()
+    assert m.n_faces == 2 * len(q.QF)
+    write_mesh(tmp_path / "q.obj", m)
+    back = read_mesh(tmp_path / "q.obj")
+    assert len(back.polygons) == len(q.QF) and all(len(p) == 4 for p in back.polygons)
+    assert np.allclose(back.V, q.V, atol=1e-5)
+
+
+def test_a_field_of_another_mesh_is_refused(capsule_case):
+    mesh, _, field = capsule_case
+    with pytest.raises(InputError, match="field has 10 faces but the mesh has"):
+        quad_mesh(mesh, field.raw[:10], field_source="f.rawfield")
+    bad = field.raw.copy()
+    bad[3] = 0
+    with pytest.raises(InputError, match="zero at face 3"):
+        quad_mesh(mesh, bad)
+    bad[3] = np.nan
+    with pytest.raises(InputError, match="non-finite"):
+        quad_mesh(mesh, bad)
+
+
+def test_open_and_multi_component_meshes_are_refused(capsule_case):
+    mesh, _, field = capsule_case
+    with pytest.raises(InputError, match="not closed"):
+        quad_mesh(Mesh(mesh.V, mesh.F[1:]), field.raw[1:])
+    n = len(mesh.V)
+    two = Mesh(np.vstack([mesh.V, mesh.V + [2.0, 0, 0]]), np.vstack([mesh.F, mesh.F + n]))
+    with pytest.raises(InputError, match="2 connected components"):
+        quad_mesh(two, np.concatenate([field.raw, field.raw]))
+
+
+def test_params_are_checked():
+    from rigkit.core.params import ParamError
+
+    with pytest.raises(ParamError, match="faces"):
+        QuadParams(faces=0, edge_length=0)
+    with pytest.raises(ParamError, match="faces"):
+        QuadParams(faces=10)
+    with pytest.raises(ParamError, match="tolerance"):
+        QuadParams(tolerance=0.9)
+
+
+def test_coarse_input_is_subdivided_first():
+    from rigkit.field import compute_rig_field
+    from tests.field.quad.conftest import two_bone_rig
+
+    mesh = capsule(rings=12, sides=12, remesh=False)  # 122 vertices: too few for 800 quads
+    field = compute_rig_field(mesh, two_bone_rig(), skinning="heat")
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=800))
+    assert q.subdivided >= 1
+    check_valid(q, 800)
