@@ -182,3 +182,25 @@ def test_field_refuses_weights_that_are_not_a_partition_of_unity(tmp_path, name,
     p = rigkit("field", ARM / "arm.obj", ARM / "arm.tgf", "--weights", tmp_path / "w.dmat", "-o", tmp_path / "out")
     one_line_error(p, "w.dmat", *words)
     assert not (tmp_path / "out").exists(), name
+
+
+# ------------------------------------------------------- skin and face too
+@pytest.mark.parametrize("extra, flag", [
+    (["--pose", EXAMPLES / "creature-pose.dmat", "--posed-out", "posed.xyz"], "--posed-out"),
+    (["--json", "taken.json"], "--json"),
+    (["--weights-out", "m.glb"], "--weights-out"),
+])
+def test_skin_checks_every_output_before_writing_any(tmp_path, extra, flag):
+    (tmp_path / "taken.json").mkdir()
+    p = rigkit("skin", EXAMPLES / "creature.obj", EXAMPLES / "creature.tgf", "-o", "m.glb", "--skinning", "heat",
+               *extra, cwd=tmp_path)
+    one_line_error(p, flag)
+    assert leftovers(tmp_path) == ["taken.json"]  # the GLB was not written first
+
+
+def test_face_checks_its_outputs_before_any_work(tmp_path):
+    (tmp_path / "stats.json").mkdir()
+    p = rigkit("face", "--generic", EXAMPLES, "--target", EXAMPLES / "creature.obj", "--samples", EXAMPLES,
+               "-o", tmp_path / "rig", "--json", tmp_path / "stats.json")
+    one_line_error(p, "--json", "is a folder")
+    assert leftovers(tmp_path) == ["stats.json"]

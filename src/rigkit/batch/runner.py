@@ -32,6 +32,7 @@ from rigkit.batch.hashing import is_complete, job_hash
 from rigkit.batch.job import JobRecord, run_job
 from rigkit.batch.summary import BatchResult
 from rigkit.core.errors import InputError
+from rigkit.core.params import ParamError
 from rigkit.core.parallel import available_cpus
 from rigkit.core.progress import Stages
 
@@ -85,7 +86,7 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
         try:
             client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
         except (OSError, TimeoutError, ValueError, TypeError) as exc:
-            raise InputError(f"cannot reach a dask scheduler at {scheduler} ({exc})", "--scheduler") from None
+            raise ParamError("scheduler", f"cannot reach a dask scheduler at {scheduler} ({exc})") from None
         try:
             yield client
         finally:

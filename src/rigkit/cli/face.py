@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import contextlib
 
 import numpy as np
 
-from rigkit.cli.common import Progress, add_parser, add_settings, check_output_folder, write_json
+from rigkit.cli.common import Progress, add_parser, add_settings, write_json
 from rigkit.core.errors import InputError
 from rigkit.io import write_mesh
+from rigkit.io.atomic import OutputSet
 from rigkit.io.settings import load_params
 
 FORMATS = """\
@@ -71,10 +72,15 @@ def run(args) -> int:
     from rigkit.face.pipeline import guesses_array  # deferred, see above
     from rigkit.io.gltf import write_glb  # deferred, see above
 
-    out = Path(args.output)
-    check_output_folder(out)
+    outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
+    out = outs.add(args.output, "-o", folder=True)
+    png = outs.add(args.png, "--png", suffixes=(".png",)) if args.png else None
+    json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
+    outs.check_inputs(args.generic, args.target, args.samples, args.settings, args.combos, args.weights_init,
+                      args.keep, args.stationary_mask, args.rigid_mask)
     prog = Progress(["read", "rig", "write"], args.quiet, desc="face")
-    try:
+    with outs, contextlib.closing(prog):
+        stage = outs.stage(out)  # the folder's files are written here, then moved into out together
         with prog.step("read"):
             params = load_params(FaceParams, args.settings, iterations=args.iterations)
             combos = files.read_json(args.combos, "combos") if args.combos else None
@@ -101,7 +107,7 @@ def run(args) -> int:
         mesh = target
 
         def on_iteration(i, deltas, W):  # noqa: ARG001 - the pipeline's callback signature
-            d = out / "debug" / f"iter{i}"
+            d = stage / "debug" / f"iter{i}"
             d.mkdir(parents=True, exist_ok=True)
             for name, delta in zip(shape_names, deltas):
                 write_mesh(d / f"{name}.obj", mesh, mesh.V + delta)
@@ -112,27 +118,25 @@ def run(args) -> int:
                                  combo_shapes=combo_shapes, on_iteration=on_iteration if args.debug else None,
                                  progress=prog)
         with prog.step("write"):
-            out.mkdir(parents=True, exist_ok=True)
-            write_mesh(out / "neutral.obj", mesh, res.rig.neutral)
+            write_mesh(stage / "neutral.obj", mesh, res.rig.neutral)
             for name, delta in zip(res.rig.names, res.rig.deltas):
-                write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
+                write_mesh(stage / f"{name}.obj", mesh, mesh.V + delta)
             for name, delta in zip(res.combo_names, res.combo_deltas):
-                write_mesh(out / f"{name}.obj", mesh, mesh.V + delta)
-            write_json(out / "weights.json", res.weights_dict())
+                write_mesh(stage / f"{name}.obj", mesh, mesh.V + delta)
+            write_json(stage / "weights.json", res.weights_dict())
             glb = out / "rig.glb"  # the neutral with one morph target per blendshape, then one per combo
-            write_glb(glb, mesh.with_vertices(res.rig.neutral),
+            write_glb(stage / "rig.glb", mesh.with_vertices(res.rig.neutral),
                       morph_deltas=np.concatenate([res.rig.deltas, res.combo_deltas]),
                       morph_names=list(res.rig.names) + list(res.combo_names), name="face")
         if args.png:
             from rigkit.viz.face import plot_face_rig  # deferred with the pipeline, see above
 
-            plot_face_rig(args.png, res.rig.neutral, mesh.F, res.prior_deltas, res.rig.deltas, res.rig.names)
-    finally:
-        prog.close()
-    stats = res.to_dict()
-    stats["glb"] = str(glb)
-    if args.json:
-        write_json(args.json, stats)
+            plot_face_rig(outs.stage(png), res.rig.neutral, mesh.F, res.prior_deltas, res.rig.deltas, res.rig.names)
+        stats = res.to_dict()
+        stats["glb"] = str(glb)
+        if json_out is not None:
+            write_json(outs.stage(json_out), stats)
+        outs.commit()
     if not args.quiet:
         r = stats["fit_residual_rms"]
         print(f"face: {res.rig.n_shapes} blendshapes, {len(res.combo_names)} combos, {len(scan_names)} scans; "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import time
 from pathlib import Path
 
@@ -9,6 +10,8 @@ from rigkit.cli.common import Progress, add_parser, write_json
 from rigkit.core.errors import InputError
 from rigkit.core.rig import Rig
 from rigkit.io import read_mesh, read_tgf, write_dmat, write_mesh
+from rigkit.io.atomic import OutputSet
+from rigkit.io.meshes import WRITE_SUFFIXES
 
 
 def register(sub):
@@ -64,10 +67,17 @@ def run(args) -> int:
         raise InputError(f"--max-influences must be at least 1, got {args.max_influences}", "--max-influences")
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be at least 1, got {args.workers}", "--workers")
+    outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
+    glb = outs.add(args.output, "-o", suffixes=(".glb",))
+    w_out = outs.add(args.weights_out, "--weights-out", suffixes=(".dmat",)) if args.weights_out else None
+    posed_out = outs.add(args.posed_out, "--posed-out", suffixes=WRITE_SUFFIXES) if args.posed_out else None
+    png = outs.add(args.png, "--png", suffixes=(".png",)) if args.png else None
+    json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
+    outs.check_inputs(args.mesh, args.rig, args.pose)
     t0 = time.perf_counter()
     steps = ["read", "weights", "export"] + (["pose"] if args.pose else []) + (["figure"] if args.png else [])
     prog = Progress(steps, args.quiet, desc="skin")
-    try:
+    with outs, contextlib.closing(prog):
         with prog.step("read"):
             mesh = read_mesh(args.mesh)
             skel = read_tgf(args.rig)
@@ -80,37 +90,36 @@ def run(args) -> int:
         # One rig for every output: the weights written, posed, drawn and exported keep the same K influences.
         rig = Rig(mesh, skel, limit_influences(res.W, args.max_influences))
         with prog.step("export"):
-            write_glb(args.output, mesh, skeleton=skel, W=rig.W, max_influences=args.max_influences)
-            if args.weights_out:
-                write_dmat(args.weights_out, rig.W)
+            write_glb(outs.stage(glb), mesh, skeleton=skel, W=rig.W, max_influences=args.max_influences)
+            if w_out is not None:
+                write_dmat(outs.stage(w_out), rig.W)
         posed = None
         if quats is not None:
             with prog.step("pose"):
                 R, T = forward_kinematics(skel, quats)
                 V2 = (dqs if args.deformer == "dqs" else lbs)(mesh.V, rig.W, R, T)
                 posed = (V2, posed_joints(skel, R, T))
-                if args.posed_out:
-                    write_mesh(args.posed_out, mesh, V=V2)
+                if posed_out is not None:
+                    write_mesh(outs.stage(posed_out), mesh, V=V2)
         if args.png:
             from rigkit.viz.rig import plot_rig  # deferred with the skinning methods, see above
 
             with prog.step("figure"):
-                plot_rig(args.png, mesh.V, mesh.F, rig.W, skel.C, skel.tree.BE, bone=args.bone, posed=posed,
+                plot_rig(outs.stage(png), mesh.V, mesh.F, rig.W, skel.C, skel.tree.BE, bone=args.bone, posed=posed,
                          title=f"{Path(args.mesh).name}: {args.method} weights")
-    finally:
-        prog.close()
+        stats = {
+            "vertices": mesh.n_vertices,
+            "faces": mesh.n_faces,
+            "bones": skel.n_bones,
+            **res.to_dict(),
+            "max_influences": args.max_influences,
+            "time_total_s": time.perf_counter() - t0,
+        }
+        if json_out is not None:
+            write_json(outs.stage(json_out), stats)
+        outs.commit()
     for w in res.warnings:
         print(f"rigkit skin: warning: {w}", flush=True)
-    stats = {
-        "vertices": mesh.n_vertices,
-        "faces": mesh.n_faces,
-        "bones": skel.n_bones,
-        **res.to_dict(),
-        "max_influences": args.max_influences,
-        "time_total_s": time.perf_counter() - t0,
-    }
-    if args.json:
-        write_json(args.json, stats)
     if not args.quiet:
         print(
             f"{args.output}: {mesh.n_vertices} vertices, {skel.n_bones} bones, {args.method} weights in "

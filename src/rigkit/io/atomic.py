@@ -314,7 +314,11 @@ class OutputSet:
                 raise InputError(f"{src}: is an input, and would be overwritten", self._outputs[key][0])
 
     def stage(self, path) -> Path:
-        """The temporary that stands for ``path`` (one of :meth:`add`'s) until :meth:`commit`."""
+        """The temporary that stands for ``path`` (one of :meth:`add`'s) until :meth:`commit`.
+
+        A file's temporary is beside it and ends with its suffix (``.m.1a2b3c.part.glb``),
+        so writers that pick the format by suffix write the right one.
+        """
         key = Path(path).resolve()
         if key not in self._outputs:
             raise KeyError(f"{path} is not an output of this set")
@@ -324,8 +328,8 @@ class OutputSet:
                 key.parent.mkdir(parents=True, exist_ok=True)
                 if folder:
                     tmp = Path(tempfile.mkdtemp(prefix=f".{key.name}.", suffix=".part", dir=key.parent))
-                else:
-                    fd, name = tempfile.mkstemp(prefix=f".{key.name}.", suffix=".part", dir=key.parent)
+                else:  # ".m.1a2b3c.part.glb": the target's suffix kept last, for writers that go by it
+                    fd, name = tempfile.mkstemp(prefix=f".{key.stem}.", suffix=f".part{key.suffix}", dir=key.parent)
                     os.close(fd)
                     os.unlink(name)
                     tmp = Path(name)
