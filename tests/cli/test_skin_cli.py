@@ -181,3 +181,41 @@ def test_max_influences_must_be_positive(tmp_path):
                            "--max-influences", "0", "--quiet")
     assert code == 2 and "--max-influences" in err and "Traceback" not in err
     assert not (tmp_path / "c.glb").exists()
+
+
+def test_skin_settings_file_sets_the_methods_parameters(tmp_path):
+    """``--settings`` reaches the weight method: the weights equal the library's with the same values."""
+    from rigkit.io import read_tgf
+    from rigkit.skinning import HeatParams, compute_weights, limit_influences
+
+    settings = tmp_path / "heat.toml"
+    settings.write_text('c = 3.0\nfallback = "nearest"\nweight_limit = false\n')
+    w_out = tmp_path / "w.dmat"
+    code = main(["skin", str(EXAMPLES / "creature.obj"), str(EXAMPLES / "creature.tgf"), "-o", str(tmp_path / "c.glb"),
+                 "--skinning", "heat", "--settings", str(settings), "--weights-out", str(w_out),
+                 "--json", str(tmp_path / "s.json"), "--quiet"])
+    assert code == 0
+    mesh, skel = read_mesh(EXAMPLES / "creature.obj"), read_tgf(EXAMPLES / "creature.tgf")
+    params = HeatParams(c=3.0, fallback="nearest", weight_limit=False)
+    expected = limit_influences(compute_weights(mesh, skel, method="heat", **params.to_dict()).W, 4)
+    default = limit_influences(compute_weights(mesh, skel, method="heat").W, 4)
+    got = read_dmat(w_out)
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+    assert np.abs(got - default).max() > 1e-3  # the settings changed the result
+    assert json.loads((tmp_path / "s.json").read_text())["params"]["c"] == 3.0
+
+
+@pytest.mark.parametrize("text, words", [
+    ("c = -1\n", ["heat.toml", "setting 'c'", "must be > 0"]),
+    ("cc = 1\n", ["heat.toml", "unknown setting 'cc'", "valid keys"]),
+    ('fallback = "none"\n', ["heat.toml", "fallback", "diffuse, nearest"]),
+])
+def test_skin_bad_settings_are_one_line_errors(tmp_path, text, words):
+    settings = tmp_path / "heat.toml"
+    settings.write_text(text)
+    out = tmp_path / "c.glb"
+    code, _, err = run_cli("skin", EXAMPLES / "creature.obj", EXAMPLES / "creature.tgf", "-o", out,
+                           "--skinning", "heat", "--settings", settings, "--quiet")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert all(w in err for w in words), err
+    assert not out.exists()

@@ -40,7 +40,7 @@ def steps(out: Path, examples, face_kind: str = "toy") -> list[tuple[str, list[s
         (
             "rig-guided PolyVector field on the creature",
             ["field", creature, tgf, "--weights", f"{out}/creature-weights.dmat",
-             "-o", f"{out}/field", "--png", "--json", f"{out}/field/stats.json"],
+             "-o", f"{out}/field", "--png", "--json", f"{out}/field-stats.json"],
         ),
         (
             "replay a sketch session (RigMesh)",

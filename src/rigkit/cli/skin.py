@@ -12,6 +12,7 @@ from rigkit.core.rig import Rig
 from rigkit.io import read_mesh, read_tgf, write_dmat, write_mesh
 from rigkit.io.atomic import OutputSet
 from rigkit.io.meshes import WRITE_SUFFIXES
+from rigkit.io.settings import load_params
 
 
 def register(sub):
@@ -39,6 +40,9 @@ def register(sub):
     p.add_argument("--max-influences", type=int, default=4, metavar="K",
                    help="bones per vertex kept (the strongest, renormalised) in the weights written, posed and "
                         "exported (default 4, what glTF players read from JOINTS_0; above 4 the GLB gets JOINTS_1...)")
+    p.add_argument("--settings", metavar="FILE",
+                   help="the weight method's parameters as TOML or JSON (heat: c, tie_ratio, skip, fallback, "
+                        "weight_limit; bbw: samples_per_bone, tet_quality, tol, max_iter)")
     p.add_argument("--workers", type=int, metavar="N",
                    help="BBW: worker processes for the bones (default: one per available core; 1: none)")
     p.set_defaults(func=run)
@@ -50,6 +54,7 @@ def run(args) -> int:
     # not 0.3 s
     from rigkit.io.gltf import write_glb  # deferred, see above
     from rigkit.skinning import (  # deferred, see above
+        PARAMS,
         compute_weights,
         dqs,
         forward_kinematics,
@@ -73,7 +78,8 @@ def run(args) -> int:
     posed_out = outs.add(args.posed_out, "--posed-out", suffixes=WRITE_SUFFIXES) if args.posed_out else None
     png = outs.add(args.png, "--png", suffixes=(".png",)) if args.png else None
     json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
-    outs.check_inputs(args.mesh, args.rig, args.pose)
+    params = load_params(PARAMS[args.method], args.settings)
+    outs.check_inputs(args.mesh, args.rig, args.pose, args.settings)
     t0 = time.perf_counter()
     steps = ["read", "weights", "export"] + (["pose"] if args.pose else []) + (["figure"] if args.png else [])
     prog = Progress(steps, args.quiet, desc="skin")
@@ -86,7 +92,7 @@ def run(args) -> int:
                 raise InputError(f"bone {args.bone} out of range 0..{skel.n_bones - 1}", "--bone")
         with prog.step("weights"):
             extra = {"workers": args.workers} if args.method == "bbw" and args.workers is not None else {}
-            res = compute_weights(mesh, skel, method=args.method, progress=prog, **extra)
+            res = compute_weights(mesh, skel, method=args.method, progress=prog, **params.to_dict(), **extra)
         # One rig for every output: the weights written, posed, drawn and exported keep the same K influences.
         rig = Rig(mesh, skel, limit_influences(res.W, args.max_influences))
         with prog.step("export"):
@@ -113,6 +119,7 @@ def run(args) -> int:
             "bones": skel.n_bones,
             **res.to_dict(),
             "max_influences": args.max_influences,
+            "params": params.to_dict(),
             "time_total_s": time.perf_counter() - t0,
         }
         if json_out is not None:

@@ -2,7 +2,8 @@
 
 Modules, bottom first: :mod:`~rigkit.skinning.result` (the result type, row
 scaling, input check) <- :mod:`~rigkit.skinning.bbw`, :mod:`~rigkit.skinning.heat`;
-:mod:`~rigkit.skinning.deform` (posing) stands alone. :func:`compute_weights`,
+:mod:`~rigkit.skinning.deform` (posing) stands alone; :mod:`~rigkit.skinning.params`
+holds the methods' parameters for settings files. :func:`compute_weights`,
 here, picks a weight method by name; it is what the command line and the
 systems above call.
 """
@@ -13,6 +14,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.skinning.bbw import bbw_solve, bbw_weights, tetrahedralize_with_bones
 from rigkit.skinning.deform import DEFORMERS, dqs, forward_kinematics, lbs, pose_vertices, posed_joints, read_pose
 from rigkit.skinning.heat import heat_weights
+from rigkit.skinning.params import PARAMS, BBWParams, HeatParams
 from rigkit.skinning.result import SkinningResult, limit_influences, normalize_rows
 
 #: Names accepted by :func:`compute_weights`.
@@ -53,8 +55,11 @@ def compute_weights(mesh: Mesh, skeleton: Skeleton, method: str = "bbw", progres
 
 
 __all__ = [
+    "BBWParams",
     "DEFORMERS",
+    "HeatParams",
     "METHODS",
+    "PARAMS",
     "SkinningResult",
     "bbw_solve",
     "bbw_weights",

@@ -43,10 +43,8 @@ from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import HAVE_CHOLMOD, factorize
+from rigkit.skinning.params import TET_QUALITY
 from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
-
-#: Default TetGen radius-edge quality bound (TetGen's own default).
-TET_QUALITY = 2.0
 
 
 # --------------------------------------------------------------------------- domain

@@ -31,10 +31,8 @@ from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import factorize
 from rigkit.core.topology import is_closed_manifold
+from rigkit.skinning.params import TIE_RATIO
 from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
-
-#: Bones within this factor of the nearest one share a vertex (Pinocchio's 1.0001, Blender's ``DISTANCE_EPSILON``).
-TIE_RATIO = 1.0001
 
 #: Blender's ``heat_limit_weight``: solved weights below ``WEIGHT_LIMIT_END`` are dropped, and those up to
 #: ``WEIGHT_LIMIT_START`` are ramped linearly from 0 to it, before the rows are scaled to sum 1.
