@@ -24,6 +24,9 @@ def test_demo_runs_every_step_and_writes_sound_results(tmp_path, capsys):
     field = json.loads((out / "field-stats.json").read_text())
     assert field["singularity_index_sum"] == field["euler_characteristic"] == 2
     assert (out / "field" / "field.rawfield").is_file() and (out / "field" / "field.png").is_file()
+    quad = json.loads((out / "creature-quad.json").read_text())
+    assert quad["quads"] > 0 and quad["closed_manifold"] and quad["inverted_quads"] == 0
+    assert (out / "creature-quad.glb").is_file() and (out / "creature-quad.png").is_file()
     sketch = json.loads((out / "sketch.json").read_text())
     assert sketch["closed"] and sketch["manifold"] and sketch["bones"] >= 2
     face = json.loads((out / "face" / "stats.json").read_text())

@@ -13,12 +13,12 @@ import shlex
 import time
 from pathlib import Path
 
-from rigkit.cli import face, field, sketch, skin
+from rigkit.cli import face, field, quad, sketch, skin
 from rigkit.cli.common import add_parser, build_parser, dispatch
 from rigkit.core.errors import InputError
 
 #: the commands the demo runs
-STEP_COMMANDS = (skin, field, sketch, face)
+STEP_COMMANDS = (skin, field, quad, sketch, face)
 
 
 def steps(out: Path, examples, face_kind: str = "toy") -> list[tuple[str, list[str]]]:
@@ -41,6 +41,12 @@ def steps(out: Path, examples, face_kind: str = "toy") -> list[tuple[str, list[s
             "rig-guided PolyVector field on the creature",
             ["field", creature, tgf, "--weights", f"{out}/creature-weights.dmat",
              "-o", f"{out}/field", "--png", "--json", f"{out}/field-stats.json"],
+        ),
+        (
+            "a pure-quad mesh of the creature that follows the rig-guided field, skinned",
+            ["quad", creature, tgf, "--weights", f"{out}/creature-weights.dmat", "--faces", "2000",
+             "-o", f"{out}/creature-quad.obj",
+             "--glb", f"{out}/creature-quad.glb", "--png", "--json", f"{out}/creature-quad.json"],
         ),
         (
             "replay a sketch session (RigMesh)",

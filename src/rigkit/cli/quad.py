@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
+
 from rigkit.cli.common import Progress, add_parser, add_settings, write_json
 from rigkit.core.errors import InputError
 from rigkit.core.rig import check_weights
 from rigkit.io import read_dmat, read_mesh, read_tgf, write_mesh
-from rigkit.io.atomic import write_bytes_atomic
+from rigkit.io.atomic import OutputSet, write_bytes_atomic
 from rigkit.io.settings import load_params
 
 
@@ -45,8 +47,14 @@ def run(args) -> int:
 
     if not str(args.output).lower().endswith(".obj"):
         raise InputError("the quad mesh is written as OBJ (the format that keeps quads): give OUT.obj", args.output)
+    outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
+    obj = outs.add(args.output, "-o", suffixes=(".obj",))
+    glb = outs.add(args.glb, "--glb", suffixes=(".glb",)) if args.glb else None
+    png = outs.add(str(args.output)[:-4] + ".png", "--png", suffixes=(".png",)) if args.png else None
+    json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
+    outs.check_inputs(args.mesh, args.rig, args.weights, args.field, args.settings)
     prog = Progress(["read", "field and quads", "output"], args.quiet, desc="quad")
-    try:
+    with outs, contextlib.closing(prog):
         with prog.step("read"):
             base = QuadParams()
             if args.edge_length is not None:
@@ -63,28 +71,23 @@ def run(args) -> int:
             res = rig_quad_mesh(mesh, skel, raw=raw, W=W, skinning=args.skinning, params=params,
                                 field_source=args.field, skin_result=bool(args.glb), progress=prog)
         with prog.step("output"):
-            figure = None
-            if args.png:
-                from rigkit.viz.quad import quad_figure  # deferred: matplotlib loads only with --png
-
-                figure = quad_figure(res.quad.V, res.quad.QF, title=f"{len(res.quad.QF)} quads")
             qmesh = res.quad.mesh()
-            write_mesh(args.output, qmesh)
-            written = [args.output]
-            if args.glb:
+            write_mesh(outs.stage(obj), qmesh)
+            written = [obj]
+            if glb is not None:
                 from rigkit.io.gltf import write_glb  # deferred: pygltflib loads only with --glb
 
-                write_glb(args.glb, qmesh, skeleton=skel, W=res.W)
-                written.append(args.glb)
-            if figure is not None:
-                png = str(args.output)[:-4] + ".png"
-                write_bytes_atomic(png, figure)
+                write_glb(outs.stage(glb), qmesh, skeleton=skel, W=res.W)
+                written.append(glb)
+            if png is not None:
+                from rigkit.viz.quad import quad_figure  # deferred: matplotlib loads only with --png
+
+                write_bytes_atomic(outs.stage(png), quad_figure(res.quad.V, res.quad.QF, title=f"{len(res.quad.QF)} quads"))
                 written.append(png)
-            if args.json:
-                write_json(args.json, res.to_dict())
-                written.append(args.json)
-    finally:
-        prog.close()
+            if json_out is not None:
+                write_json(outs.stage(json_out), res.to_dict())
+                written.append(json_out)
+            outs.commit()
     if not args.quiet:
         st = res.quad.stats
         print(f"{args.output}: {st['quads']} quads (target {params.faces or 'by edge length'}), "

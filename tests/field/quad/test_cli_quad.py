@@ -84,3 +84,18 @@ def run_cli(argv):
     with contextlib.redirect_stderr(buf):
         rc = main(argv)
     return rc, buf.getvalue()
+
+
+def test_quad_outputs_are_checked_before_any_work_and_written_together(tmp_path):
+    """A bad output path is refused before the field is computed, and nothing is left behind."""
+    import subprocess
+    import sys
+
+    from tests.conftest import EXAMPLES
+
+    out = tmp_path / "q.obj"
+    p = subprocess.run([sys.executable, "-m", "rigkit.cli.main", "quad", str(EXAMPLES / "creature.obj"),
+                        str(EXAMPLES / "creature.tgf"), "-o", str(out), "--skinning", "heat", "--faces", "500",
+                        "--json", str(tmp_path), "--quiet"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "--json" in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    assert sorted(x.name for x in tmp_path.iterdir()) == []
