@@ -186,6 +186,17 @@ def _mix_weights(k, n_scans, total, active, rng):
     return W
 
 
+def _actor_identity(model: GenericModel, rng, identity_scale: float):
+    """A random actor neutral ``N`` from the identity modes, the generic shapes transferred onto it ``T``, and
+    ``N``'s bounding-box diagonal (one draw from ``rng``, the same for every synthetic actor kind)."""
+    g = model.rig
+    nid = len(model.identity_deltas)
+    N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
+    op = GradientOperator(N, g.F, fixed=default_anchors(g))
+    T, _ = deformation_transfer(g.neutral, g.deltas, N, g.F, operator=op)
+    return N, T, float(np.linalg.norm(N.max(0) - N.min(0)))
+
+
 def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, n_holdout: int = 6,
                          identity_scale: float = 1.0, change: float = 0.3, active: int = 4,
                          kind: str = "expressions", weight_range=(0.6, 1.0), one_sided: float = 0.2,
@@ -273,11 +284,7 @@ def make_synthetic_actor(model: GenericModel, seed: int = 0, n_scans: int = 24, 
     rng = np.random.default_rng(seed)
     g = model.rig
     k = g.n_shapes
-    nid = len(model.identity_deltas)
-    N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
-    op = GradientOperator(N, g.F, fixed=default_anchors(g))
-    T, _ = deformation_transfer(g.neutral, g.deltas, N, g.F, operator=op)
-    diag = float(np.linalg.norm(N.max(0) - N.min(0)))
+    N, T, diag = _actor_identity(model, rng, identity_scale)
     true = np.empty_like(T)
     for i in range(k):  # k smooth fields (loop over shapes, not vertices)
         a = _smooth_field(N, rng, 6, 0.15 * diag, 1)
@@ -428,11 +435,7 @@ def make_varied_actor(model: GenericModel, seed: int = 0, setup: str = "blind", 
     rng = np.random.default_rng(seed)
     g = model.rig
     k = g.n_shapes
-    nid = len(model.identity_deltas)
-    N = g.neutral + np.tensordot(rng.normal(scale=identity_scale, size=nid), model.identity_deltas, axes=(0, 0))
-    op = GradientOperator(N, g.F, fixed=default_anchors(g))
-    T, _ = deformation_transfer(g.neutral, g.deltas, N, g.F, operator=op)
-    diag = float(np.linalg.norm(N.max(0) - N.min(0)))
+    N, T, diag = _actor_identity(model, rng, identity_scale)
     true, _ = _varied_shapes(T, N, rng, diag, scale_range, gain, off)
     total = n_scans + n_holdout
     if setup == "blind":
