@@ -13,6 +13,7 @@ from rigkit.core.topology import (
     connected_components,
     edge_face_counts,
     edges,
+    graph_components,
     half_edges,
     is_closed_manifold,
     is_consistently_oriented,
@@ -113,6 +114,29 @@ def test_connected_components_label_whole_faces(sphere):
     assert count == 3
     assert (label[two] == label[two[:, :1]]).all()  # a face's corners share a component
     assert label[0] != label[n] and label[2 * n] not in (label[0], label[n])
+
+
+def test_graph_components_match_a_union_find_on_random_graphs():
+    """Same partition as a plain union-find, labels numbered by each component's smallest node."""
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        n = int(rng.integers(1, 60))
+        E = rng.integers(0, n, size=(int(rng.integers(0, 2 * n)), 2))
+        parent = list(range(n))
+
+        def find(a):
+            while parent[a] != a:
+                a = parent[a]
+            return a
+
+        for a, b in E.tolist():
+            parent[find(a)] = find(b)
+        roots = [find(a) for a in range(n)]
+        first = {}
+        expected = [first.setdefault(r, len(first)) for r in roots]
+        count, label = graph_components(E, n)
+        assert count == len(first) and label.tolist() == expected
+        assert graph_components(E[:, ::-1], n)[1].tolist() == expected  # direction does not matter
 
 
 def test_mesh_reports_come_from_topology(sphere, arm_faces):

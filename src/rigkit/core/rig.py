@@ -5,13 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components as csgraph_components
 
 from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
 from rigkit.core.skeleton import Skeleton
-from rigkit.core.topology import connected_components
+from rigkit.core.topology import connected_components, graph_components
 
 
 def check_weights(W, n_vertices: int, n_bones: int, source=None) -> np.ndarray:
@@ -165,8 +163,7 @@ def split_rig(mesh: Mesh, skeleton: Skeleton, W=None) -> list[tuple[Mesh, Skelet
     nj = skeleton.n_joints
     if skeleton.n_bones == 0:
         return [(mesh, skeleton, W)]
-    A = coo_matrix((np.ones(len(BE)), (BE[:, 0], BE[:, 1])), shape=(nj, nj))
-    k, joint_tree = csgraph_components(A, directed=False)
+    k, joint_tree = graph_components(BE, nj)
     used = np.zeros(nj, bool)
     used[BE.ravel()] = True
     if k - int((~used).sum()) <= 1 or len(skeleton.tree.cycle_bones):

@@ -232,7 +232,40 @@ def connected_components(F, n: int) -> tuple[int, np.ndarray]:
     >>> count, label.tolist()
     (3, [0, 0, 0, 1, 1, 1, 2])
     """
-    return _csgraph_components(vertex_adjacency(F, n), directed=False)
+    return graph_components(edges(F), n)
+
+
+def graph_components(E, n: int) -> tuple[int, np.ndarray]:
+    """Connected components of the undirected graph on ``n`` nodes with the edges ``E``.
+
+    Parameters
+    ----------
+    E : (e, 2) int array
+        Edges as node pairs; repeated edges and either direction are fine.
+    n : int
+        Number of nodes; nodes on no edge are components of their own.
+
+    Returns
+    -------
+    count : int
+    label : (n,) int array
+        Component of each node, in ``0 .. count - 1``, numbered in the order
+        of each component's smallest node.
+
+    Examples
+    --------
+    The bones 0-1, 1-2 and 4-3 of a five-joint skeleton:
+
+    >>> count, label = graph_components([[0, 1], [1, 2], [4, 3]], 5)
+    >>> count, label.tolist()
+    (2, [0, 0, 0, 1, 1])
+    >>> graph_components(np.zeros((0, 2), int), 3)[1].tolist()
+    [0, 1, 2]
+    """
+    E = np.asarray(E, dtype=np.int64).reshape(-1, 2)
+    G = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n))
+    count, label = _csgraph_components(G, directed=False)
+    return int(count), label
 
 def fan_triangulate(polygons) -> tuple[np.ndarray, np.ndarray]:
     """Fan-triangulate polygons: ``(v0, v1, ..., vk)`` gives the triangles ``(v0, vi, vi+1)``, ``i = 1..k-1``.

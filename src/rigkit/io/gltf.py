@@ -31,8 +31,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pygltflib as g
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
@@ -41,6 +39,7 @@ from rigkit.core.mesh import Mesh
 from rigkit.core.operators import vertex_normals
 from rigkit.core.rig import Rig, check_weights
 from rigkit.core.skeleton import Skeleton
+from rigkit.core.topology import graph_components
 from rigkit.core.transforms import quat_to_matrix
 from rigkit.io.atomic import write_output
 from rigkit.io.text import read_bytes, source_name
@@ -846,10 +845,7 @@ def skeleton_from_glb(heads, parents, mesh, source, W=None, tails=None) -> Skele
     P[0::2], P[1::2] = heads, tails
     # coincident points (within tol, transitively) are one joint
     pairs = cKDTree(P).query_pairs(tol, output_type="ndarray") if b else np.zeros((0, 2), int)
-    label = np.arange(2 * b)
-    if len(pairs):
-        A = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(2 * b, 2 * b))
-        label = connected_components(A, directed=False)[1]
+    label = graph_components(pairs, 2 * b)[1]
     _, first, inv = np.unique(label, return_index=True, return_inverse=True)
     order = np.argsort(first)  # joints numbered by first appearance
     rank = np.empty_like(order)

@@ -33,7 +33,6 @@ import threading
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components as graph_components
 
 from rigkit.core.errors import InputError
 from rigkit.core.geometry import mean_edge_length, point_segment_distances, winding_number
@@ -43,6 +42,7 @@ from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.solvers import HAVE_CHOLMOD, factorize
+from rigkit.core.topology import graph_components
 from rigkit.skinning.params import TET_QUALITY
 from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
 
@@ -621,8 +621,7 @@ def tet_components_with(TT: np.ndarray, N: int, b: np.ndarray) -> np.ndarray:
     """
     i = TT[:, [0, 1, 2]].ravel()
     j = TT[:, [1, 2, 3]].ravel()
-    G = sp.coo_matrix((np.ones(len(i)), (i, j)), shape=(N, N))
-    _, label = graph_components(G, directed=False)
+    _, label = graph_components(np.stack([i, j], axis=1), N)
     ok = np.zeros(label.max() + 1 if N else 0, bool)
     ok[label[b]] = True
     return ok[label]

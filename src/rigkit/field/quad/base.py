@@ -10,10 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from rigkit.core.params import ParamError, Params, check_number
+from rigkit.core.topology import graph_components
 
 
 @dataclass(frozen=True)
@@ -198,8 +197,7 @@ def polygon_defects(P: np.ndarray, n: int) -> dict:
     h = np.flatnonzero(ok)
     t = twin[h]
     nxt = ((t // m + 1) % d) * m + t % m
-    G = sp.coo_matrix((np.ones(len(h)), (h, nxt)), shape=(len(key), len(key)))
-    _, comp = connected_components(G, directed=False)
+    _, comp = graph_components(np.stack([h, nxt], axis=1), len(key))
     pair = np.unique(a * len(key) + comp)
     fans = np.bincount(pair // len(key), minlength=n)
     pinched = fans > 1

@@ -24,10 +24,8 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
-from rigkit.core.topology import half_edges
+from rigkit.core.topology import graph_components, half_edges
 from rigkit.field.quad.base import normalized, polygon_defects, project_tangent, rosy4_average
 from rigkit.field.quad.position import middle_point, unique_edges
 
@@ -79,8 +77,7 @@ def collapse_labels(E: np.ndarray, offsets: np.ndarray, n: int) -> np.ndarray:
     [0, 0, 1]
     """
     z = (offsets == 0).all(axis=1)
-    G = sp.coo_matrix((np.ones(int(z.sum())), (E[z, 0], E[z, 1])), shape=(n, n))
-    return connected_components(G, directed=False)[1]
+    return graph_components(E[z], n)[1]
 
 
 def relabel(lab: np.ndarray) -> tuple[np.ndarray, int]:

@@ -22,9 +22,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
+from rigkit.core.topology import graph_components
 from rigkit.field.quad.base import normalized, project_tangent, rosy4_average
 
 
@@ -83,8 +82,7 @@ def build_hierarchy(fine: Level, min_vertices: int = 100) -> tuple[list[Level], 
         key = (key[:, 0] * 1_000_003 + key[:, 1]) * 1_000_033 + key[:, 2]
         same = key[lv.E[:, 0]] == key[lv.E[:, 1]]
         Es = lv.E[same]
-        G = sp.coo_matrix((np.ones(len(Es)), (Es[:, 0], Es[:, 1])), shape=(n, n))
-        nc, lab = connected_components(G, directed=False)
+        nc, lab = graph_components(Es, n)
         cell *= 2.0
         if nc > 0.8 * n:  # too little reduction at this cell size: try a bigger cell
             if nc == n and cell > 1e6:
