@@ -17,6 +17,9 @@ def register(sub):
     p.add_argument("session", help="session file (JSON, version 1; see docs/sketch.md)")
     p.add_argument("-o", "--output", required=True, help="output rigged model (.glb)")
     add_settings(p, "SketchParams")
+    p.add_argument("--posed", action="store_true",
+                   help="bake the session's final pose into the GLB (default: rest pose, with the keys as an animation)")
+    p.add_argument("--obj", help="also write the mesh in the session's final pose as OBJ")
     p.add_argument("--png", help="write a figure of the mesh with its skeleton")
     p.add_argument("--json", help="write stats (per-operation times, final counts, iou, laplacian)")
     p.set_defaults(func=run)
@@ -30,6 +33,7 @@ def run(args) -> int:
 
     outs = OutputSet()  # every output checked before any work, written together at the end (or not at all)
     glb = outs.add(args.output, "-o", suffixes=(".glb",))
+    obj = outs.add(args.obj, "--obj", suffixes=(".obj",)) if args.obj else None
     png = outs.add(args.png, "--png", suffixes=(".png",)) if args.png else None
     stats = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
     outs.check_inputs(args.session, args.settings)
@@ -40,7 +44,9 @@ def run(args) -> int:
                 params = load_params(SketchParams, args.settings)
                 model = load_session(args.session, params, progress=prog)
             with prog.step("export"):
-                model.to_glb(outs.stage(glb))
+                model.to_glb(outs.stage(glb), posed=args.posed)
+                if obj is not None:
+                    model.to_obj(outs.stage(obj))
             if png is not None:
                 with prog.step("figure"):
                     plot_model(outs.stage(png), model)

@@ -207,7 +207,8 @@ def _check_skeleton_tree(tree, source) -> None:
 
 
 def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, morph_deltas=None,
-              morph_names=None, name: str = "rigkit", max_influences: int = MAX_INFLUENCES) -> None:
+              morph_names=None, name: str = "rigkit", max_influences: int = MAX_INFLUENCES,
+              animation=None) -> None:
     """Write ``mesh`` as a binary glTF 2.0 file, optionally skinned and with morph targets.
 
     Parameters
@@ -241,13 +242,24 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
         Influences per vertex (default 4, in ``JOINTS_0`` / ``WEIGHTS_0``);
         above 4 they continue in ``JOINTS_1`` / ``WEIGHTS_1`` and so on, four
         per set, the weights of all sets summing to 1.
+    animation : (times, rotations), optional
+        With a skin: key times ``(k,)`` in seconds (increasing, >= 0) and
+        ``(k, b, 4)`` relative bone rotations ``(x, y, z, w)`` (the convention
+        of :func:`rigkit.skinning.deform.forward_kinematics`: about the bone's
+        start joint, composed down the tree). Written as one glTF animation
+        with one ``LINEAR`` rotation channel per bone that is not the identity
+        at every key. Since a bone node's rest rotation is the identity and
+        its translation is relative to its parent's head, the node's local
+        rotation is exactly the bone's relative rotation.
 
     Raises
     ------
     InputError
         Skeleton without weights (or the reverse), weights of the wrong shape
         or with NaNs, more than 65535 bones, morph deltas of the wrong shape
-        or with NaNs, a wrong number of target names.
+        or with NaNs, a wrong number of target names, an animation without a
+        skin, of the wrong shape, with non-finite values or times that do not
+        increase.
 
     Notes
     -----
@@ -276,6 +288,16 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
     >>> g = read_glb(data)
     >>> g.bone_names, g.bone_tails.tolist(), g.W.ravel().tolist()
     (('bone0',), [[0.0, 0.0, 1.0]], [1.0, 1.0, 1.0, 1.0])
+
+    A bone turning a quarter turn about ``x`` in one second:
+
+    >>> buf = io.BytesIO()
+    >>> turn = [[[0, 0, 0, 1.0]], [[0.7071068, 0, 0, 0.7071068]]]
+    >>> write_glb(buf, tet, skeleton=Skeleton([[0, 0, 0], [0, 0, 1]], [[0, 1]]), W=[[1.0]] * 4,
+    ...           animation=([0.0, 1.0], turn))
+    >>> doc = _parse_container(buf.getvalue(), "anim.glb")[0]
+    >>> [(c["target"]["path"], c["target"]["node"]) for c in doc["animations"][0]["channels"]]
+    [('rotation', 2)]
     """
     source = str(source_name(target))
     if not isinstance(mesh, Mesh):
@@ -343,6 +365,10 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
         gltf.skins.append(g.Skin(name=f"{name}_skin", inverseBindMatrices=ibm_acc, skeleton=first - 1,
                                  joints=list(range(first, first + nb))))
         skin_index = 0
+        if animation is not None:
+            _add_animation(gltf, b, animation, nb, first, name, source)
+    elif animation is not None:
+        raise InputError("an animation needs a skeleton and weights", source)
     nodes[0].skin = skin_index
 
     targets, target_names = [], None
@@ -382,6 +408,37 @@ def write_glb(target, mesh: Mesh, *, skeleton: Skeleton | None = None, W=None, m
     gltf.buffers.append(g.Buffer(byteLength=len(blob)))
     text = gltf.to_json(separators=(",", ":"), allow_nan=False)
     write_output(target, _pack_glb(text.encode("utf-8"), blob))
+
+
+def _add_animation(gltf, b, animation, nb: int, first: int, name: str, source) -> None:
+    """One glTF animation: a LINEAR rotation channel per bone node that is not the identity at every key."""
+    try:
+        times, rotations = animation
+        T = np.asarray(times, dtype=np.float64).reshape(-1)
+        Q = np.asarray(rotations, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError("animation must be (times, rotations)", source) from None
+    if Q.shape != (len(T), nb, 4) or len(T) == 0:
+        raise InputError(f"animation rotations have shape {Q.shape}, expected ({len(T)}, {nb}, 4)", source)
+    if not (np.isfinite(T).all() and np.isfinite(Q).all()) or (T < 0).any() or (np.diff(T) <= 0).any():
+        raise InputError("animation times must be finite, >= 0 and increasing, rotations finite", source)
+    norm = np.linalg.norm(Q, axis=2, keepdims=True)
+    if (norm < 1e-12).any():
+        raise InputError("animation has a zero quaternion", source)
+    Q = Q / norm
+    for k in range(1, len(Q)):  # the shorter arc between keys, whatever the player does with signs
+        Q[k][np.einsum("ij,ij->i", Q[k - 1], Q[k]) < 0] *= -1.0
+    moving = np.flatnonzero(~np.all(np.isclose(np.abs(Q[:, :, 3]), 1.0, rtol=0, atol=1e-12), axis=0))
+    if len(moving) == 0:
+        return
+    t_acc = b.add(T.astype(np.float32), "SCALAR", minmax=True)
+    samplers, channels = [], []
+    for e in moving.tolist():
+        out = b.add(np.ascontiguousarray(Q[:, e].astype(np.float32)), "VEC4")
+        channels.append(g.AnimationChannel(sampler=len(samplers), target=g.AnimationChannelTarget(node=first + e,
+                                                                                                 path="rotation")))
+        samplers.append(g.AnimationSampler(input=t_acc, output=out, interpolation="LINEAR"))
+    gltf.animations.append(g.Animation(name=f"{name}_animation", samplers=samplers, channels=channels))
 
 
 # --------------------------------------------------------------------- reading

@@ -11,6 +11,8 @@ existing rig instead.
 
 from __future__ import annotations
 
+import base64
+
 import numpy as np
 
 from rigkit.core.errors import InputError
@@ -135,29 +137,81 @@ def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
         k = int(np.argmax(s[:, 0] <= 0))
         raise InputError(f"vertex {k} has no positive weight (rows must have a positive sum)", f"{source} weights")
     part = Part(mesh=mesh, skeleton=skeleton, W=Wn / s)
-    op = {"op": "import_rig", "V": mesh.V.tolist(), "F": mesh.F.tolist(), "C": skeleton.C.tolist(),
-          "BE": skeleton.BE.tolist(), "W": weights_json(Wraw)}
+    op = {"op": "import_rig", "V": encode_array(mesh.V, "<f8"), "F": encode_array(mesh.F, "<i4"),
+          "C": encode_array(skeleton.C, "<f8"), "BE": encode_array(skeleton.BE, "<i4"), "W": weights_json(Wraw)}
     return part, op
 
 
-def weights_json(W: np.ndarray):
-    """Weights for a session file: rows of numbers, or ``{"shape", "rows", "cols", "values"}`` when mostly zero.
+#: the dtypes of an encoded array (:func:`encode_array`): little-endian float64 and int32
+ARRAY_DTYPES = ("<f8", "<i4")
 
-    The sparse form keeps every non-zero entry exactly (it is what makes the
-    session of a large imported rig about the size of its mesh instead of
-    several times it: bone heat gives most vertices a few bones).
+#: most elements of one encoded or listed array of a session file
+MAX_ARRAY_ELEMENTS = 10**9
+
+
+def encode_array(a, dtype: str) -> dict:
+    """An array as ``{"dtype", "shape", "b64"}``: its bytes (``"<f8"`` or ``"<i4"``), base64 (exact, 4/3 the raw size).
 
     Examples
     --------
-    >>> weights_json(np.array([[1.0, 0.0], [0.25, 0.75]]))
-    [[1.0, 0.0], [0.25, 0.75]]
-    >>> weights_json(np.eye(4))
-    {'shape': [4, 4], 'rows': [0, 1, 2, 3], 'cols': [0, 1, 2, 3], 'values': [1.0, 1.0, 1.0, 1.0]}
+    >>> d = encode_array(np.array([[0.1, 2.0]]), "<f8")
+    >>> d["dtype"], d["shape"], decode_array(d, "V").tolist()
+    ('<f8', [1, 2], [[0.1, 2.0]])
+    """
+    arr = np.asarray(a)
+    if dtype == "<i4" and arr.size and (arr.min() < -(2**31) or arr.max() >= 2**31):
+        raise InputError("an index does not fit 32 bits", "import_rig")
+    return {"dtype": dtype, "shape": list(arr.shape),
+            "b64": base64.b64encode(np.ascontiguousarray(arr, dtype=dtype).tobytes()).decode("ascii")}
+
+
+def decode_array(d: dict, name: str) -> np.ndarray:
+    """The array of :func:`encode_array`'s object (float64 or int64), or :class:`InputError` naming ``name``."""
+    if set(d) != {"dtype", "shape", "b64"}:
+        raise InputError(f'import_rig {name} must be rows of numbers or {{"dtype", "shape", "b64"}}')
+    dtype, shape, text = d["dtype"], d["shape"], d["b64"]
+    if dtype not in ARRAY_DTYPES:
+        raise InputError(f"import_rig {name} dtype must be one of {', '.join(ARRAY_DTYPES)}, got {dtype!r}")
+    if (not isinstance(shape, list) or not 1 <= len(shape) <= 2
+            or not all(isinstance(k, int) and not isinstance(k, bool) and 0 <= k <= MAX_ARRAY_ELEMENTS for k in shape)
+            or int(np.prod(shape)) > MAX_ARRAY_ELEMENTS):
+        raise InputError(f"import_rig {name} shape must be a list of one or two sizes")
+    if not isinstance(text, str):
+        raise InputError(f"import_rig {name} b64 must be a base64 string")
+    try:
+        raw = base64.b64decode(text, validate=True)
+    except (ValueError, TypeError):
+        raise InputError(f"import_rig {name} b64 is not valid base64") from None
+    dt = np.dtype(dtype)
+    if len(raw) != int(np.prod(shape)) * dt.itemsize:
+        raise InputError(f"import_rig {name} holds {len(raw)} bytes, not the {int(np.prod(shape)) * dt.itemsize} "
+                         f"of shape {shape} and dtype {dtype}")
+    a = np.frombuffer(raw, dtype=dt).reshape(shape)
+    return a.astype(np.float64 if dt.kind == "f" else np.int64)
+
+
+def weights_json(W: np.ndarray):
+    """Weights for a session file: an :func:`encode_array` object, or ``{"shape", "rows", "cols", "values"}``.
+
+    The sparse form (when fewer than half the entries are non-zero, so that
+    it is smaller: 16 bytes per entry against 8 per element) keeps every
+    non-zero entry exactly, its index and value arrays encoded too: bone heat
+    gives most vertices a few bones, so the session of a large imported rig
+    is about the size of its mesh.
+
+    Examples
+    --------
+    >>> weights_json(np.array([[1.0, 0.0], [0.25, 0.75]]))["shape"]
+    [2, 2]
+    >>> w = weights_json(np.eye(4))
+    >>> w["shape"], _sparse_weights(w).tolist() == np.eye(4).tolist()
+    ([4, 4], True)
     """
     r, c = np.nonzero(W)
-    if 3 * len(r) >= W.size:  # dense is smaller
-        return W.tolist()
-    return {"shape": list(W.shape), "rows": r.tolist(), "cols": c.tolist(), "values": W[r, c].tolist()}
+    if 2 * len(r) >= W.size:  # dense is smaller
+        return encode_array(W, "<f8")
+    return {"shape": list(W.shape), "rows": encode_array(r, "<i4"), "cols": encode_array(c, "<i4"),
+            "values": encode_array(W[r, c], "<f8")}
 
 
 def _sparse_weights(x) -> np.ndarray:
@@ -171,9 +225,9 @@ def _sparse_weights(x) -> np.ndarray:
     if shape[0] * shape[1] > 10**9:
         raise InputError(f"import_rig W of shape {shape} is too large")
     try:
-        r = np.asarray(x["rows"], dtype=np.int64).reshape(-1)
-        c = np.asarray(x["cols"], dtype=np.int64).reshape(-1)
-        v = np.asarray(x["values"], dtype=np.float64).reshape(-1)
+        r, c, v = (decode_array(x[k], f"W {k}").reshape(-1) if isinstance(x[k], dict)
+                   else np.asarray(x[k], dtype=dt).reshape(-1)
+                   for k, dt in (("rows", np.int64), ("cols", np.int64), ("values", np.float64)))
     except (TypeError, ValueError, OverflowError):
         raise InputError("import_rig W rows, cols and values must be lists of numbers") from None
     if not len(r) == len(c) == len(v):
@@ -188,7 +242,18 @@ def _sparse_weights(x) -> np.ndarray:
 
 
 def _array(x, name, dtype, width=None):
-    """A JSON list of number rows as a 2D array, or :class:`InputError`."""
+    """A JSON list of number rows (or an :func:`encode_array` object) as a 2D array, or :class:`InputError`."""
+    if isinstance(x, dict):
+        a = decode_array(x, name)
+        if a.ndim != 2 or a.size == 0 or (width is not None and a.shape[1] != width):
+            raise InputError(f"import_rig {name} must have shape (k, {width or 'm'}), got {a.shape}")
+        if dtype is np.int64 and a.dtype != np.int64:
+            raise InputError(f"import_rig {name} must hold integers (dtype <i4)")
+        if dtype is np.float64:
+            a = a.astype(np.float64)
+        if not np.isfinite(a).all():
+            raise InputError(f"import_rig {name} has non-finite numbers")
+        return a
     if not isinstance(x, list) or not x:
         raise InputError(f"import_rig {name} must be a non-empty list of rows")
     try:
@@ -214,5 +279,6 @@ def import_rig_arrays(op: dict):
     C = _array(op["C"], "C", np.float64, 3)
     BE = _array(op["BE"], "BE", np.int64, 2)
     w = op.get("W")
-    W = None if w is None else _sparse_weights(w) if isinstance(w, dict) else _array(w, "W", np.float64)
+    sparse = isinstance(w, dict) and "b64" not in w
+    W = None if w is None else _sparse_weights(w) if sparse else _array(w, "W", np.float64)
     return Mesh(V, F, source="import_rig"), Skeleton(C, BE, source="import_rig"), W

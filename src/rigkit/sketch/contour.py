@@ -23,6 +23,12 @@ MAX_COORD = 1e6
 #: the gap between a stroke's ends, as a fraction of its length, above which it is "open"
 OPEN_GAP_FRACTION = 0.2
 
+#: smallest outline accepted: the diameter of a disc of its area, in isodistances (3 x 10 px = 30 reference px)
+MIN_SIZE_SPACINGS = 3.0
+
+#: a crossing between the first and the last this fraction of a stroke is an overshoot past its start (trimmed)
+OVERSHOOT_FRACTION = 0.25
+
 
 def parse_stroke(stroke, source="stroke", min_points: int = 3) -> np.ndarray:
     """Check a stroke and return it as a (n, 2) float array.
@@ -208,6 +214,55 @@ def _cross_section_regions(P: np.ndarray, close: float):
     return regions
 
 
+def trim_overshoot(P: np.ndarray) -> np.ndarray:
+    """A stroke closed past its start, cut at the crossing: the loop from the crossing back to it.
+
+    A pen that closes an outline usually runs on past the start; the tail
+    beyond the crossing would become a spike (and a bone). When an edge of
+    the first :data:`OVERSHOOT_FRACTION` of the stroke crosses one of its
+    last, the stroke is trimmed to the loop between them (the widest such
+    loop). Without a crossing (the tail runs on beside the start), it is cut
+    at the tail point closest to the start when that is less than half as
+    far from it as the end. Otherwise it is returned unchanged.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 2.3 * np.pi, 60)  # a circle drawn 15 % past its start
+    >>> Q = trim_overshoot(np.stack([np.cos(t), np.sin(t)], axis=1))
+    >>> len(Q) < 60, bool(np.abs(np.linalg.norm(Q, axis=1) - 1).max() < 0.01)
+    (True, True)
+    """
+    P = np.asarray(P, dtype=np.float64)
+    n = len(P)
+    if n < 6:
+        return P
+    seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    L = s[-1]
+    pairs = segments_cross(P).reshape(-1, 2)
+    i, j = pairs[:, 0], pairs[:, 1]
+    ok = (s[np.minimum(i + 1, n - 1)] <= OVERSHOOT_FRACTION * L) & (s[np.minimum(j, n - 1)] >= (1 - OVERSHOOT_FRACTION) * L)
+    ok &= j < n - 1  # not the closing edge (last point back to the first)
+    if not ok.any():
+        tail = np.flatnonzero(s >= (1 - OVERSHOOT_FRACTION) * L)
+        d = np.linalg.norm(P[tail] - P[0], axis=1)
+        m = int(tail[np.argmin(d)])
+        if m < n - 1 and d.min() < 0.5 * np.linalg.norm(P[-1] - P[0]) and m >= 3:
+            return P[: m + 1]
+        return P
+    k = int(np.argmax(np.where(ok, j - i, -1)))
+    a, b = int(i[k]), int(j[k])
+    p, r = P[a], P[a + 1] - P[a]
+    q, t = P[b], P[b + 1] - P[b]
+    den = r[0] * t[1] - r[1] * t[0]
+    if abs(den) < 1e-12:
+        return P
+    u = ((q - p)[0] * t[1] - (q - p)[1] * t[0]) / den
+    X = p + u * r
+    Q = np.vstack([X[None], P[a + 1 : b + 1]])
+    return Q if len(Q) >= 3 else P
+
+
 def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke", max_points: int | None = None) -> Outline:
     """Turn a (y-up) stroke into a simple resampled counter-clockwise outline.
 
@@ -229,14 +284,16 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke", max_
 
     Notes
     -----
+    A stroke closed past its start is trimmed there (:func:`trim_overshoot`).
     An *open* stroke (ends apart by more than ``OPEN_GAP_FRACTION`` of its
-    length) is refused. A stroke that crosses or touches itself is repaired:
+    length) is refused, and so is one smaller than ``MIN_SIZE_SPACINGS``
+    isodistances across (the diameter of a disc of the same area). A stroke that crosses or touches itself is repaired:
     the region it encloses (non-zero winding) is closed morphologically by
     half the spacing, which merges touching pieces; if that still leaves
     several separate regions of similar size, or a hole, the stroke is
     refused, because a part is one genus-0 solid.
     """
-    P = np.asarray(stroke_xy, dtype=np.float64)
+    P = trim_overshoot(np.asarray(stroke_xy, dtype=np.float64))
     seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
     length = float(seg.sum())
     gap = float(np.linalg.norm(P[-1] - P[0]))
@@ -260,6 +317,10 @@ def prepare_outline(stroke_xy: np.ndarray, spacing: float, source="stroke", max_
     crossing = len(segments_cross(P if len(P) <= 400 else resample_closed(P, spacing))) > 0
     if abs(area) < 1e-3 * ext * ext and not crossing:
         raise InputError("stroke encloses no area (it is a line or a scribble)", source)
+    size = 2.0 * np.sqrt(abs(area) / np.pi)
+    if size < MIN_SIZE_SPACINGS * spacing and not crossing:
+        raise InputError(f"the outline is too small (about {size:.0f} px across); draw it at least "
+                         f"{MIN_SIZE_SPACINGS * spacing:.0f} px across ({MIN_SIZE_SPACINGS:g} isodistances)", source)
     if area < 0:
         P = P[::-1]
     repaired = ""

@@ -35,7 +35,32 @@ def _manifold(V, F, props=None):
     return m3d.Manifold(m3d.Mesh64(vert_properties=np.array(X, dtype=np.float64, order="C"), tri_verts=np.array(F, dtype=np.uint64, order="C")))
 
 
-def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParams, rings: int = 4) -> Part:
+def _split_target(A: Part, WA, e: int, t: float):
+    """Target joints, bones and weights with bone ``e`` split at ``t`` (new joint last, new bone last).
+
+    The new bone (the far half) takes bone ``e``'s weight of the vertices
+    beyond ``t`` along it, blended over a fifth of the bone around ``t``;
+    rows keep their sums.
+    """
+    C, BE = A.skeleton.C, A.skeleton.BE
+    a, c = BE[e]
+    x = C[a] + t * (C[c] - C[a])
+    C2 = np.vstack([C, x])
+    j = len(C)
+    BE2 = BE.copy()
+    BE2[e] = (a, j)
+    BE2 = np.vstack([BE2, [[j, c]]])
+    d = C[c] - C[a]
+    u = (A.mesh.V - C[a]) @ d / (d @ d)
+    f = np.clip((u - t) / 0.2 + 0.5, 0.0, 1.0)
+    W2 = np.insert(WA, A.skeleton.n_bones, 0.0, axis=1)
+    W2[:, A.skeleton.n_bones] = WA[:, e] * f
+    W2[:, e] = WA[:, e] * (1.0 - f)
+    return C2, BE2, W2, j
+
+
+def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParams, rings: int = 4,
+                snap_radius: float = 0.0):
     """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part.
 
     Parameters
@@ -50,6 +75,20 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
         ``smoothing_factor`` smoothing iterations on the seam.
     rings : int
         The weights are re-solved on the vertices within this many rings of the seam.
+    snap_radius : float
+        When ``snap`` names no target joint: the attaching joint of ``part``
+        (the one closest to the target's bones) joins the closest point of
+        the closest target bone, which is split there, unless a target joint
+        is within ``snap_radius`` (world units) of that point: then it snaps
+        to that joint.
+
+    Returns
+    -------
+    (Part, sources)
+        The merged part (the target's bones first, then the new bone of a
+        split, then ``part``'s) and, for each of its bones, the bone it
+        continues: ``k < b_target`` the target's bone ``k``, ``b_target + k``
+        the part's bone ``k``, ``-1`` new.
     """
     A, B = target, part
     CA, CB = A.skeleton.C, B.skeleton.C + shift
@@ -63,8 +102,6 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
         raise InputError(
             f"the parts do not touch (closest gap {gap:.3g}); move one onto the other before merging", "merge"
         )
-    mA = _manifold(A.mesh.V, A.mesh.F, WA)
-    mB = _manifold(VB, B.mesh.F, WB)
     # snap joints
     jb = snap.get("joint")
     ka = snap.get("target_joint")
@@ -72,13 +109,31 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
         if val is not None and (not isinstance(val, int) or isinstance(val, bool) or not 0 <= val < n):
             raise InputError(f"snap {name} must be a joint index in [0, {n})", "merge snap")
     D = np.linalg.norm(CB[:, None, :] - CA[None, :, :], axis=2)
-    if jb is None and ka is None:
-        jb, ka = np.unravel_index(np.argmin(D), D.shape)
+    BEA = A.skeleton.BE
+    srcA = np.arange(bA)
+    if ka is None:
+        # the attaching joint: the one of ``part`` closest to the target's bones; join the closest bone point
+        Dseg, Tseg = point_segment_distances(CB, CA[BEA[:, 0]], CA[BEA[:, 1]])[:2]
+        if jb is None:
+            jb = int(np.argmin(Dseg.min(axis=1)))
+        e = int(np.argmin(Dseg[jb]))
+        t = float(Tseg[jb, e])
+        x = CA[BEA[e, 0]] + t * (CA[BEA[e, 1]] - CA[BEA[e, 0]])
+        dj = np.linalg.norm(CA - x, axis=1)
+        L = float(np.linalg.norm(CA[BEA[e, 1]] - CA[BEA[e, 0]]))
+        if dj.min() <= snap_radius or min(t, 1.0 - t) * L < 1e-6:
+            ka = int(np.argmin(dj))
+        else:
+            CA, BEA, WA, ka = _split_target(A, WA, e, t)
+            srcA = np.concatenate([srcA, [-1]])
+            if A.skeleton.tree.flipped[e]:  # the half nearer the root keeps the rotation
+                srcA[e], srcA[-1] = -1, e
+            WB = np.hstack([np.zeros((B.mesh.n_vertices, 1)), WB])
     elif jb is None:
         jb = int(np.argmin(D[:, ka]))
-    elif ka is None:
-        ka = int(np.argmin(D[jb]))
     jb, ka = int(jb), int(ka)
+    mA = _manifold(A.mesh.V, A.mesh.F, WA)
+    mB = _manifold(VB, B.mesh.F, WB)
     move = CA[ka] - CB[jb]
     CB = CB + move
     VB = VB + move
@@ -118,7 +173,7 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
     remapB[keepB] = len(CA) + np.arange(keepB.sum())
     remapB[jb] = ka
     C = np.vstack([CA, CB[keepB]])
-    BE = np.vstack([A.skeleton.BE, remapB[B.skeleton.BE]])
+    BE = np.vstack([BEA, remapB[B.skeleton.BE]])
     skel = Skeleton(C, BE)
     # local heat with the bones near the seam
     Ds = point_segment_distances(V[seam], C[BE[:, 0]], C[BE[:, 1]])[0] if seam.any() else np.zeros((0, len(BE)))
@@ -130,4 +185,4 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
     if not is_closed_manifold(F):
         raise InputError("the merge did not give a closed manifold mesh; move the part slightly", "merge")
     mesh = Mesh(V, F, check_degenerate=False)
-    return Part(mesh=mesh, skeleton=skel, W=W, outline=None, view=A.view)
+    return Part(mesh=mesh, skeleton=skel, W=W, outline=None, view=A.view), np.concatenate([srcA, bA + np.arange(bB)])

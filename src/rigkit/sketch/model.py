@@ -1,8 +1,9 @@
 """``RiggedModel``: an always-rigged model built from sketched strokes, with an undoable operation log.
 
-The model holds a tuple of :class:`~rigkit.sketch.part.Part` objects and a
-pose. Every editing method (``add_part``, ``add_rig``, ``cut``, ``merge``,
-``collapse_bone``, ``split_bone``, ``move_joint``, ``pose``) validates its
+The model holds a tuple of :class:`~rigkit.sketch.part.Part` objects, a
+pose and keyframes. Every editing method (``add_part``, ``add_rig``, ``cut``,
+``merge``, ``collapse_bone``, ``split_bone``, ``move_joint``, ``delete_part``,
+``duplicate_part``, ``mirror_part``, ``pose``, ``key``, ``unkey``) validates its
 input, computes the new parts with the functions of the modules below it
 (:mod:`~rigkit.sketch.build`, :mod:`~rigkit.sketch.cut`,
 :mod:`~rigkit.sketch.merge`, :mod:`~rigkit.sketch.skeleton_edit`) and records
@@ -10,6 +11,11 @@ itself as a session-file operation object; :meth:`RiggedModel.apply` applies
 such an object through the dispatch table :data:`OPERATIONS`. Reading and
 writing session files is :mod:`rigkit.sketch.session`, which sits above this
 module. Coordinates and views: :mod:`rigkit.sketch.part`.
+
+Editing keeps the pose: each operation states, for every bone of its result,
+the bone it continues (``-1`` for a new one), and :meth:`RiggedModel._commit`
+carries the pose and every key through that map
+(:func:`rigkit.sketch.animation.carry`).
 """
 
 from __future__ import annotations
@@ -21,18 +27,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.geometry import point_segment_distances
 from rigkit.core.mesh import Mesh
 from rigkit.core.rig import Rig
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.transforms import quat_normalize
 from rigkit.io.gltf import write_glb
+from rigkit.io.meshes import write_mesh
 from rigkit.skinning.deform import dqs, forward_kinematics, lbs, posed_joints
+from rigkit.sketch.animation import carry, check_time, hemisphere_continuous, pose_at
 from rigkit.sketch.build import build_part, import_rig_arrays, import_rig_part
-from rigkit.sketch.cut import cut_part, cutting_plane
+from rigkit.sketch.cut import cut_part, cutting_plane, rest_plane
 from rigkit.sketch.merge import merge_parts
 from rigkit.sketch.metrics import mean_laplacian, silhouette_iou
-from rigkit.sketch.part import Canvas, SketchParams, view_rotation
+from rigkit.sketch.part import Canvas, SketchParams, mirrored_part, moved_part, view_rotation
 from rigkit.sketch.skeleton_edit import collapse_bone, move_joint, split_bone
+
+_now = time.perf_counter
 
 #: the version of the session-file format that :meth:`RiggedModel.to_session` writes
 SESSION_VERSION = 1
@@ -42,6 +53,7 @@ SESSION_VERSION = 1
 class _State:
     parts: tuple
     pose: np.ndarray | None = None  # (b, 4) quaternions of the combined skeleton
+    keys: tuple = ()  # ((time, (b, 4) pose), ...) sorted by time
 
 
 class RiggedModel:
@@ -164,15 +176,34 @@ class RiggedModel:
             raise InputError(f"part {part} does not exist (the model has {len(self.parts)} parts)", source)
         return i
 
+    def _bone_offsets(self) -> np.ndarray:
+        """Global index of each part's first bone, and the total (len(parts) + 1,)."""
+        return np.concatenate([[0], np.cumsum([p.skeleton.n_bones for p in self.parts], dtype=np.int64)]).astype(np.int64)
+
+    def _part_bones(self, i) -> np.ndarray:
+        off = self._bone_offsets()
+        return np.arange(off[i], off[i + 1])
+
     # --------------------------------------------------------- op plumbing
-    def _commit(self, op: dict, parts: tuple, pose=None, seconds: float = 0.0):
+    def _commit(self, op: dict, parts: tuple, pose=None, seconds: float = 0.0, src=None, flip=None, normal=None,
+                keys=None):
+        """Apply a new state. ``src`` (old global bone of each new bone, -1 new) carries the pose and keys over."""
         if len(parts) > self.params.max_parts:
             raise InputError(f"{op['op']} would make {len(parts)} parts, more than the limit of "
                              f"{self.params.max_parts} (max_parts)", op["op"])
+        if keys is None:
+            keys = self._state.keys
+        if src is not None:
+            pose = carry(self.current_pose(), src, flip, normal)
+            keys = tuple((t, carry(Q, src, flip, normal)) for t, Q in keys)
+        elif pose is None:
+            pose = self._state.pose
+        if not parts:
+            pose, keys = None, ()
         self._undo.append((self._state, op))
         del self._undo[: max(0, len(self._undo) - self.params.max_undo)]  # older states can no longer be undone
         self._redo.clear()
-        self._state = _State(parts=tuple(parts), pose=pose)
+        self._state = _State(parts=tuple(parts), pose=pose, keys=tuple(keys))
         self._ops.append(op)
         self.timings.append({"op": op["op"], "seconds": seconds})
 
@@ -205,8 +236,13 @@ class RiggedModel:
         op = {"op": "add_part", "stroke": stroke_list}
         if view is not None:
             op["view"] = view
-        self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
+        self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t, src=self._src_append(part))
         return len(self.parts) - 1
+
+    def _src_append(self, part) -> np.ndarray:
+        """Bone sources of the current bones followed by a new part's (new bones)."""
+        b = int(self._bone_offsets()[-1])
+        return np.concatenate([np.arange(b), np.full(part.skeleton.n_bones, -1)])
 
     def add_rig(self, mesh, skeleton, W=None) -> int:
         """Import an existing rigged mesh as one more part; returns its part index.
@@ -246,16 +282,22 @@ class RiggedModel:
         """
         t = time.perf_counter()
         part, op = import_rig_part(mesh, skeleton, W)
-        self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t)
+        self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t, src=self._src_append(part))
         return len(self.parts) - 1
 
     def cut(self, stroke, view=None, keep: str = "both") -> list[int]:
-        """Cut parts with the plane through a stroke line, extruded along the view direction.
+        """Cut what the stroke crosses, as displayed (posed).
+
+        The plane through the stroke's first and last points and the view
+        direction meets each part's surface in closed loops; only the loops
+        that the segment between those points reaches are cut, so the rest of
+        the model stays bit for bit. A posed part is cut in the rest space of
+        the bone that dominates where the stroke crosses it.
 
         Parameters
         ----------
         stroke : [[x, y], [x, y], ...]
-            Canvas points; the line through the first and last point cuts.
+            Canvas points; the segment from the first to the last point cuts.
         view : dict or None
         keep : {"both", "larger", "smaller"}
             Keep both pieces as parts (default), or only one of them.
@@ -272,18 +314,29 @@ class RiggedModel:
         plane = cutting_plane(stroke_list, self.canvas, R)
         new_parts = []
         hit = []
+        src = []
+        off = self._bone_offsets()
+        Q = self.current_pose()
         for i, p in enumerate(self.parts):
-            pieces = cut_part(p, plane, self.params)
-            if pieces is None:
+            Qi = Q[off[i] : off[i + 1]]
+            if np.array_equal(Qi, np.tile([0.0, 0.0, 0.0, 1.0], (len(Qi), 1))):
+                res = cut_part(p, plane, self.params)
+            else:  # drawn over the posed part: cut in the rest space of the bone it crosses
+                Rb, Tb = forward_kinematics(p.skeleton, Qi)
+                rest = rest_plane(p, plane, lbs(p.mesh.V, p.W, Rb, Tb), Rb, Tb)
+                res = None if rest is None else cut_part(p, rest, self.params)
+            if res is None:
                 new_parts.append(p)
+                src.append(np.arange(off[i], off[i + 1]))
                 continue
+            pieces, sources = res
             hit.append(i)
-            if keep == "both":
-                new_parts.extend(pieces)
-            else:
+            if keep != "both":
                 vol = [_volume(q.mesh) for q in pieces]
                 k = int(np.argmax(vol)) if keep == "larger" else int(np.argmin(vol))
-                new_parts.append(pieces[k])
+                pieces, sources = [pieces[k]], [sources[k]]
+            new_parts.extend(pieces)
+            src.extend(np.where(s_ >= 0, s_ + off[i], -1) for s_ in sources)
         if not hit:
             raise InputError("the cut misses the model: its line crosses no part", "cut stroke")
         op = {"op": "cut", "stroke": stroke_list}
@@ -291,7 +344,7 @@ class RiggedModel:
             op["view"] = view
         if keep != "both":
             op["keep"] = keep
-        self._commit(op, tuple(new_parts), seconds=time.perf_counter() - t)
+        self._commit(op, tuple(new_parts), seconds=time.perf_counter() - t, src=np.concatenate(src))
         return hit
 
     def merge(self, part: int, target: int, snap=None, offset=None, view=None) -> int:
@@ -304,8 +357,12 @@ class RiggedModel:
         snap : dict, optional
             ``{"joint": j}`` and/or ``{"target_joint": k}`` (joint indices local
             to each part): which joint of ``part`` snaps onto which joint of
-            ``target``. Missing entries are chosen automatically (the closest
-            pair).
+            ``target``. Without ``target_joint``, the joint of ``part``
+            closest to the target's bones (or ``j``) joins the closest point of
+            the closest target bone, which is split there, unless a target
+            joint is within ``params.merge_snap_px`` of it (then that joint).
+            The dropped part is taken as displayed: over a posed target it is
+            mapped into the rest space of the target bone it lands on.
         offset : [dx, dy], optional
             Move ``part`` by this many canvas pixels (in ``view``) before merging.
         view : dict, optional
@@ -331,10 +388,17 @@ class RiggedModel:
             shift = R @ np.array([off[0], -off[1], 0.0]) / self.canvas.S
         if snap is not None and not isinstance(snap, dict):
             raise InputError("snap must be an object like {\"joint\": 0, \"target_joint\": 3}", "merge snap")
-        merged = merge_parts(self.parts[i], self.parts[j], shift, snap or {}, self.params)
+        radius = self.params.merge_snap_px * self.canvas.px_scale / self.canvas.S
+        moved = self._dropped_in_rest(i, j, shift)
+        merged, msrc = merge_parts(moved, self.parts[j], np.zeros(3), snap or {}, self.params, snap_radius=radius)
         parts = [p for k, p in enumerate(self.parts) if k not in (i, j)]
         idx = j if j < i else j - 1
         parts.insert(idx, merged)
+        off = self._bone_offsets()
+        glob = np.concatenate([self._part_bones(j), self._part_bones(i)])  # merge_parts' bones: target's, then part's
+        merged_src = np.where(msrc >= 0, glob[np.maximum(msrc, 0)], -1)
+        src = [np.arange(off[k], off[k + 1]) for k in range(len(self.parts)) if k not in (i, j)]
+        src.insert(idx, merged_src)
         op = {"op": "merge", "part": i, "target": j}
         if snap:
             op["snap"] = dict(snap)
@@ -342,20 +406,51 @@ class RiggedModel:
             op["offset"] = [float(x) for x in np.asarray(offset, dtype=float).reshape(-1)]
         if view is not None:
             op["view"] = view
-        self._commit(op, tuple(parts), seconds=time.perf_counter() - t)
+        self._commit(op, tuple(parts), seconds=time.perf_counter() - t, src=np.concatenate(src))
         return idx
 
-    def _replace_part(self, i, new_part, op, t):
+    def _dropped_in_rest(self, i: int, j: int, shift):
+        """Part ``i`` moved by ``shift`` as displayed, then into the rest space of the target ``j``'s bone it is on.
+
+        The target is displayed posed; the dropped part is mapped back by the
+        inverse transform of the target bone closest to its joints (posed),
+        so it joins where it was dropped on the posed model.
+        """
+        off = self._bone_offsets()
+        Q = self.current_pose()
+        A, B = self.parts[j], self.parts[i]
+        QA = Q[off[j] : off[j + 1]]
+        if np.array_equal(QA, np.tile([0.0, 0.0, 0.0, 1.0], (len(QA), 1))):
+            return moved_part(B, shift)
+        RA, TA = forward_kinematics(A.skeleton, QA)
+        JA = posed_joints(A.skeleton, RA, TA)
+        RB, TB = forward_kinematics(B.skeleton, Q[off[i] : off[i + 1]])
+        JB = posed_joints(B.skeleton, RB, TB) + shift
+        BE = A.skeleton.BE
+        D = point_segment_distances(JB, JA[BE[:, 0]], JA[BE[:, 1]])[0]
+        e = int(np.unravel_index(np.argmin(D), D.shape)[1])
+        Rt = RA[e].T
+        return moved_part(B, Rt @ (shift - TA[e]), R=Rt)
+
+    def _replace_part(self, i, new_part, op, t, local_src=None):
+        """Replace part ``i``; ``local_src``: the old local bone of each of its new bones (-1 new; default same)."""
         parts = list(self.parts)
         parts[i] = new_part
-        self._commit(op, tuple(parts), seconds=time.perf_counter() - t)
+        off = self._bone_offsets()
+        if local_src is None:
+            local_src = np.arange(new_part.skeleton.n_bones)
+        local_src = np.asarray(local_src, dtype=np.int64)
+        src = np.concatenate([np.arange(off[i]), np.where(local_src >= 0, local_src + off[i], -1),
+                              np.arange(off[i + 1], off[-1])])
+        self._commit(op, tuple(parts), seconds=time.perf_counter() - t, src=src)
 
     def collapse_bone(self, bone: int) -> None:
         """Collapse a bone into its midpoint (its two joints become one); global weights."""
         t = time.perf_counter()
         i, b = self.locate_bone(bone, "collapse_bone")
         p = self.parts[i]
-        self._replace_part(i, collapse_bone(p, b), {"op": "collapse_bone", "bone": int(bone)}, t)
+        keep = np.flatnonzero(np.arange(p.skeleton.n_bones) != b)  # collapse_edges keeps the other bones in order
+        self._replace_part(i, collapse_bone(p, b), {"op": "collapse_bone", "bone": int(bone)}, t, keep)
 
     def split_bone(self, bone: int, t: float = 0.5) -> None:
         """Split a bone at fraction ``t`` of its length (a new joint); global weights."""
@@ -370,7 +465,13 @@ class RiggedModel:
         op = {"op": "split_bone", "bone": int(bone)}
         if tt != 0.5:
             op["t"] = tt
-        self._replace_part(i, split_bone(self.parts[i], b, tt), op, t0)
+        sk = self.parts[i].skeleton
+        # the half nearer the root (the one rotating about the old bone's pivot) keeps the rotation, the other
+        # half is identity, so the posed bone is unchanged; the new half is appended last
+        src = np.concatenate([np.arange(sk.n_bones), [-1]])
+        if sk.tree.flipped[b]:
+            src[b], src[-1] = -1, b
+        self._replace_part(i, split_bone(self.parts[i], b, tt), op, t0, src)
 
     def move_joint(self, joint: int, position, view=None) -> None:
         """Move a joint to a canvas position ``[x, y]`` (in ``view``, keeping its depth) or a world ``[x, y, z]``."""
@@ -402,6 +503,116 @@ class RiggedModel:
         self._commit({"op": "clear"}, ())
         return True
 
+    def delete_part(self, part: int) -> None:
+        """Remove a part (undoable); the other parts keep their pose and keys. Indices after it shift down."""
+        t = time.perf_counter()
+        i = self._part_index(part, "delete_part")
+        off = self._bone_offsets()
+        parts = self.parts[:i] + self.parts[i + 1:]
+        src = np.concatenate([np.arange(off[i]), np.arange(off[i + 1], off[-1])])
+        self._commit({"op": "delete_part", "part": i}, parts, seconds=time.perf_counter() - t, src=src)
+
+    def _canvas_shift(self, offset, view, source) -> np.ndarray:
+        """World translation of ``[dx, dy]`` canvas pixels in ``view``."""
+        try:
+            off = np.asarray(offset, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise InputError("offset must be [dx, dy] canvas pixels", source) from None
+        if off.size != 2 or not np.isfinite(off).all() or np.abs(off).max() > 1e6:
+            raise InputError("offset must be [dx, dy] finite canvas pixels", source)
+        R = view_rotation(view, f"{source} view")
+        return R @ np.array([off[0], -off[1], 0.0]) / self.canvas.S
+
+    def duplicate_part(self, part: int, offset=None, view=None) -> int:
+        """Append a copy of a part, moved by ``offset`` canvas pixels (in ``view``); the copy keeps the pose.
+
+        Returns the copy's index (the last part).
+        """
+        t = time.perf_counter()
+        i = self._part_index(part, "duplicate_part")
+        p = self.parts[i]
+        shift = np.zeros(3) if offset is None else self._canvas_shift(offset, view, "duplicate_part offset")
+        copy = moved_part(p, shift)
+        op = {"op": "duplicate_part", "part": i}
+        if offset is not None:
+            op["offset"] = [float(x) for x in np.asarray(offset, dtype=float).reshape(-1)]
+        if view is not None:
+            op["view"] = view
+        src = np.concatenate([np.arange(self._bone_offsets()[-1]), self._part_bones(i)])
+        self._commit(op, self.parts + (copy,), seconds=time.perf_counter() - t, src=src)
+        return len(self.parts) - 1
+
+    def mirror_part(self, part: int, view=None, copy: bool = True) -> int:
+        """Mirror a part about the view's vertical plane through the canvas centre (the world origin).
+
+        ``copy=True`` appends the mirrored copy (the original stays; returns
+        the copy's index, the last part); ``copy=False`` mirrors the part in
+        place (returns its index). Triangles stay outward (their winding is
+        flipped); the rotations of the mirrored bones are reflected too, so
+        the mirrored part shows the mirrored pose.
+        """
+        t = time.perf_counter()
+        i = self._part_index(part, "mirror_part")
+        if not isinstance(copy, (bool, np.bool_)):
+            raise InputError(f"copy must be true or false, got {copy!r}", "mirror_part")
+        R = view_rotation(view, "mirror_part view")
+        normal = R[:, 0]  # the camera's x axis: the plane holds the view's up and viewing directions
+        mirrored = mirrored_part(self.parts[i], normal)
+        op = {"op": "mirror_part", "part": i}
+        if view is not None:
+            op["view"] = view
+        if not copy:
+            op["copy"] = False
+        b = int(self._bone_offsets()[-1])
+        mine = self._part_bones(i)
+        if copy:
+            parts = self.parts + (mirrored,)
+            src = np.concatenate([np.arange(b), mine])
+            flip = np.arange(len(src)) >= b
+            idx = len(parts) - 1
+        else:
+            parts = self.parts[:i] + (mirrored,) + self.parts[i + 1:]
+            src = np.arange(b)
+            flip = np.isin(src, mine)
+            idx = i
+        self._commit(op, parts, seconds=time.perf_counter() - t, src=src, flip=flip, normal=normal)
+        return idx
+
+    # ---------------------------------------------------------- animation
+    @property
+    def keys(self) -> list[float]:
+        """The key times (seconds), sorted."""
+        return [t for t, _ in self._state.keys]
+
+    def key(self, time: float) -> None:
+        """Store the current pose as the key at ``time`` seconds (replacing a key at the same time); undoable."""
+        t0 = _now()
+        t = check_time(time, "key")
+        if not self.parts:
+            raise InputError("the model is empty: add a part first", "key")
+        keys = [k for k in self._state.keys if k[0] != t] + [(t, self.current_pose())]
+        keys.sort(key=lambda k: k[0])
+        self._commit({"op": "key", "time": t}, self.parts, seconds=_now() - t0, keys=tuple(keys))
+
+    def unkey(self, time: float) -> None:
+        """Remove the key at ``time`` seconds (an :class:`InputError` when there is none); undoable."""
+        t0 = _now()
+        t = check_time(time, "unkey")
+        if t not in self.keys:
+            raise InputError(f"there is no key at {t:g} s (keys: {', '.join(f'{k:g}' for k in self.keys) or 'none'})",
+                             "unkey")
+        keys = tuple(k for k in self._state.keys if k[0] != t)
+        self._commit({"op": "unkey", "time": t}, self.parts, seconds=_now() - t0, keys=keys)
+
+    def pose_at(self, time: float) -> np.ndarray:
+        """The pose (b, 4) at ``time`` seconds: per-bone slerp between the neighbouring keys, clamped outside.
+
+        Without keys it is the current pose. Pose the model with it by
+        ``model.pose(model.pose_at(t), record=False)``.
+        """
+        t = check_time(time, "pose_at")
+        return pose_at(self._state.keys, t, self.current_pose())
+
     # ------------------------------------------------------------- posing
     def pose(self, rotations, method: str = "lbs", record: bool = True) -> np.ndarray:
         """Pose the model and return the posed vertices (n, 3) of the combined mesh.
@@ -420,7 +631,9 @@ class RiggedModel:
         Q = self._pose_array(rotations)
         V = self._posed(Q, method)
         if record:
-            op = {"op": "pose", "rotations": [[int(b), [float(x) for x in Q[b]]] for b in range(len(Q)) if not np.allclose(Q[b], [0, 0, 0, 1])]}
+            # the bones whose rotation changes (the others keep theirs on replay too)
+            changed = np.flatnonzero((Q != self.current_pose()).any(axis=1))
+            op = {"op": "pose", "rotations": [[int(b), [float(x) for x in Q[b]]] for b in changed]}
             if method != "lbs":
                 op["method"] = method
             self._commit(op, self.parts, pose=Q, seconds=time.perf_counter() - t)
@@ -519,7 +732,7 @@ class RiggedModel:
         """The session object (version, canvas, operation log) that replays into this model."""
         return {"version": SESSION_VERSION, "canvas": [self.canvas.width, self.canvas.height], "operations": self.operations}
 
-    def to_glb(self, path=None, posed: bool = False):
+    def to_glb(self, path=None, posed: bool = False, animation: bool = True):
         """Write the rigged model as a binary glTF (mesh, skin, weights); returns the bytes if ``path`` is None.
 
         Parameters
@@ -532,17 +745,41 @@ class RiggedModel:
             mesh is :meth:`posed_vertices` (LBS) and the joints are
             :meth:`posed_joints`, so the file's rest pose is the posed model
             (same weights).
+        animation : bool
+            With keys (:meth:`key`) and ``posed=False``: one glTF animation,
+            one ``LINEAR`` rotation channel per animated bone node, the key
+            times in seconds (a glTF node's rotation is local to its parent,
+            which for ``write_glb``'s layout is exactly our relative bone
+            rotation). A posed file has no animation (its rest pose is
+            already posed).
         """
         rig = self.rig
         mesh, skel = rig.mesh, rig.skeleton
+        anim = None
         if posed:
             mesh = Mesh(self.posed_vertices(), mesh.F, check_degenerate=False)
             skel = Skeleton(self.posed_joints(), skel.BE)
+        elif animation and self._state.keys:
+            anim = ([t for t, _ in self._state.keys], hemisphere_continuous([Q for _, Q in self._state.keys]))
         if path is None:
             buf = io.BytesIO()
-            write_glb(buf, mesh, skeleton=skel, W=rig.W)
+            write_glb(buf, mesh, skeleton=skel, W=rig.W, animation=anim)
             return buf.getvalue()
-        write_glb(path, mesh, skeleton=skel, W=rig.W)
+        write_glb(path, mesh, skeleton=skel, W=rig.W, animation=anim)
+        return None
+
+    def to_obj(self, path=None, posed: bool = True):
+        """Write the combined mesh as OBJ (atomically), in the current pose (LBS) or ``posed=False`` at rest.
+
+        Returns the OBJ text if ``path`` is None.
+        """
+        mesh = self.mesh
+        V = self.posed_vertices() if posed else mesh.V
+        if path is None:
+            buf = io.StringIO()
+            write_mesh(buf, mesh, V, format="obj")
+            return buf.getvalue()
+        write_mesh(path, mesh, V, format="obj")
         return None
 
     def to_dict(self, weights: bool = True) -> dict:
@@ -615,4 +852,11 @@ OPERATIONS = {
     "pose": ({"rotations"}, {"method"}, lambda m, op: m.pose(op["rotations"], method=op.get("method", "lbs"))),
     "import_rig": ({"V", "F", "C", "BE"}, {"W"}, lambda m, op: m.add_rig(*import_rig_arrays(op))),
     "clear": (set(), set(), lambda m, _op: m.clear()),
+    "delete_part": ({"part"}, set(), lambda m, op: m.delete_part(op["part"])),
+    "duplicate_part": ({"part"}, {"offset", "view"},
+                       lambda m, op: m.duplicate_part(op["part"], offset=op.get("offset"), view=op.get("view"))),
+    "mirror_part": ({"part"}, {"view", "copy"},
+                    lambda m, op: m.mirror_part(op["part"], view=op.get("view"), copy=op.get("copy", True))),
+    "key": ({"time"}, set(), lambda m, op: m.key(op["time"])),
+    "unkey": ({"time"}, set(), lambda m, op: m.unkey(op["time"])),
 }

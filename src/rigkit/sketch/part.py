@@ -88,6 +88,11 @@ class SketchParams(Params):
     max_undo : int
         Most operations that can be undone (100, >= 1); older ones stay in the
         operation log (and the session file) but can no longer be undone.
+    merge_snap_px : float
+        A merged part joins the target where it was dropped (the closest
+        point of the closest target bone, split there) unless a target joint
+        is within this many pixels of that point (25, >= 0): then it joins
+        that joint.
 
     Examples
     --------
@@ -114,6 +119,7 @@ class SketchParams(Params):
     max_part_faces: int = 100_000
     max_parts: int = 64
     max_undo: int = 100
+    merge_snap_px: float = 25.0
 
     def validate(self) -> None:
         check_number("isodistance", self.isodistance, lo=0, lo_open=True)
@@ -128,6 +134,7 @@ class SketchParams(Params):
         check_number("max_part_faces", self.max_part_faces, lo=100, integer=True)
         check_number("max_parts", self.max_parts, lo=1, integer=True)
         check_number("max_undo", self.max_undo, lo=1, integer=True)
+        check_number("merge_snap_px", self.merge_snap_px, lo=0)
 
 
 def check_skeleton_thresholds(prune, spur, dp, contract) -> None:
@@ -236,3 +243,46 @@ def part_weights(V, F, C, BE) -> np.ndarray:
     """Weights (n, b) of a part: bone heat (:func:`rigkit.skinning.heat.heat_weights`), tiny weights pruned."""
     res = heat_weights(Mesh(V, F, check_degenerate=False), Skeleton(C, BE))
     return prune(np.asarray(res.W))
+
+
+def moved_part(part: Part, shift, R=None) -> Part:
+    """A copy of ``part`` moved rigidly: ``x -> R x + shift`` (mesh, joints and outline; same weights).
+
+    ``R`` (a rotation, default identity) also turns the part's view; the
+    outline is kept only when ``R`` is the identity.
+    """
+    shift = np.asarray(shift, dtype=np.float64).reshape(3)
+    if R is None:
+        mesh = Mesh(part.mesh.V + shift, part.mesh.F, check_degenerate=False)
+        skel = Skeleton(part.skeleton.C + shift, part.skeleton.BE)
+        outline = None if part.outline is None else part.outline + shift
+        return Part(mesh=mesh, skeleton=skel, W=part.W, outline=outline, view=part.view)
+    R = np.asarray(R, dtype=np.float64).reshape(3, 3)
+    mesh = Mesh(part.mesh.V @ R.T + shift, part.mesh.F, check_degenerate=False)
+    skel = Skeleton(part.skeleton.C @ R.T + shift, part.skeleton.BE)
+    return Part(mesh=mesh, skeleton=skel, W=part.W, outline=None, view=R @ part.view)
+
+
+def mirrored_part(part: Part, normal) -> Part:
+    """``part`` reflected in the plane through the origin with unit ``normal``; triangles stay outward.
+
+    The winding of every triangle is reversed (a reflection turns it inside
+    out), joints are reflected, bones and weights are unchanged. The outline
+    is kept (reflected) when the plane contains the part's view direction (the
+    silhouette is then the reflected outline), otherwise dropped.
+
+    Examples
+    --------
+    >>> tet = Mesh([[0.1, 0, 0], [1, 0, 0], [0.1, 1, 0], [0.1, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> p = Part(mesh=tet, skeleton=Skeleton([[0.2, 0.1, 0.1], [0.3, 0.1, 0.1]], [[0, 1]]), W=np.ones((4, 1)))
+    >>> q = mirrored_part(p, [1.0, 0, 0])
+    >>> float(q.mesh.V[1, 0]), float(q.skeleton.C[1, 0]), q.mesh.F[0].tolist()
+    (-1.0, -0.3, [1, 2, 0])
+    """
+    n = np.asarray(normal, dtype=np.float64).reshape(3)
+    n = n / np.linalg.norm(n)
+    M = np.eye(3) - 2.0 * np.outer(n, n)
+    mesh = Mesh(part.mesh.V @ M, part.mesh.F[:, ::-1], check_degenerate=False)
+    skel = Skeleton(part.skeleton.C @ M, part.skeleton.BE)
+    keep = part.outline is not None and abs(float(part.view[:, 2] @ n)) < 1e-9
+    return Part(mesh=mesh, skeleton=skel, W=part.W, outline=part.outline @ M if keep else None, view=part.view)

@@ -10,9 +10,14 @@ Format (version 1)::
         {"op": "split_bone", "bone": b, "t": 0.5?},
         {"op": "move_joint", "joint": j, "position": [x, y] | [x, y, z], "view": {...}?},
         {"op": "pose", "rotations": [[bone, [qx, qy, qz, qw]], ...], "method": "lbs"|"dqs"?},
-        {"op": "import_rig", "V": [[x, y, z], ...], "F": [[i, j, k], ...], "C": [[x, y, z], ...],
-         "BE": [[a, b], ...], "W": [[w, ...], ...]?},
-        {"op": "clear"}
+        {"op": "import_rig", "V": [[x, y, z], ...] | {"dtype": "<f8", "shape": [n, 3], "b64": "..."}, "F": ...,
+         "C": ..., "BE": ..., "W": ...?},
+        {"op": "clear"},
+        {"op": "delete_part", "part": i},
+        {"op": "duplicate_part", "part": i, "offset": [dx, dy]?, "view": {...}?},
+        {"op": "mirror_part", "part": i, "view": {...}?, "copy": true|false?},
+        {"op": "key", "time": seconds},
+        {"op": "unkey", "time": seconds}
     ]}
 
 See docs/sketch.md for the meaning of every field. This module reads and

@@ -1,0 +1,145 @@
+"""Poses across editing and time: carry bone rotations through an operation, mirror them, interpolate keys.
+
+A pose is one relative rotation per global bone, ``(b, 4)`` unit quaternions
+``(x, y, z, w)`` (libigl convention: about the bone's start joint, composed
+down the tree). An editing operation describes where each bone of its result
+comes from with a *source* array: ``src[k]`` is the old global bone that
+new bone ``k`` continues, or ``-1`` for a new bone (identity rotation).
+Keyframes are ``(time, pose)`` pairs sorted by time; :func:`pose_at`
+interpolates them per bone by spherical linear interpolation (glTF's
+``LINEAR`` for rotations), clamped outside the keyed range.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rigkit.core.errors import InputError
+
+IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def carry(Q, src, flip=None, normal=None) -> np.ndarray:
+    """The pose of an edited model: ``Q[src]``, identity where ``src < 0``, mirrored where ``flip``.
+
+    Parameters
+    ----------
+    Q : (b, 4) float array
+        The old pose (may have no rows).
+    src : (k,) int array
+        Old bone of each new bone, ``-1`` for new bones.
+    flip : (k,) bool array, optional
+        New bones whose rotation is reflected by the plane with unit ``normal``.
+
+    Examples
+    --------
+    >>> carry(np.array([[0, 0, 1.0, 0]]), np.array([0, -1])).tolist()
+    [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+    """
+    src = np.asarray(src, dtype=np.int64)
+    out = np.tile(IDENTITY, (len(src), 1))
+    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 4)
+    ok = (src >= 0) & (src < len(Q))
+    out[ok] = Q[src[ok]]
+    if flip is not None and np.any(flip):
+        out[flip] = mirror_quats(out[flip], normal)
+    return out
+
+
+def mirror_quats(Q, normal) -> np.ndarray:
+    """Rotations conjugated by the reflection ``M = I - 2 n n^T``: ``M R M`` is the rotation ``(-M v, w)``.
+
+    Examples
+    --------
+    A quarter turn about ``z`` mirrored in the plane ``x = 0`` turns the other way:
+
+    >>> s = np.sqrt(0.5)
+    >>> (np.round(mirror_quats(np.array([[0, 0, s, s]]), [1.0, 0, 0]), 6) + 0.0).tolist()
+    [[0.0, 0.0, -0.707107, 0.707107]]
+    """
+    n = np.asarray(normal, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    M = np.eye(3) - 2.0 * np.outer(n, n)
+    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 4)
+    return np.column_stack([-(Q[:, :3] @ M.T), Q[:, 3]])
+
+
+def slerp(q0, q1, t: float) -> np.ndarray:
+    """Per-row spherical linear interpolation of unit quaternions (the shorter arc), ``t`` in [0, 1].
+
+    Examples
+    --------
+    >>> s = np.sqrt(0.5)
+    >>> np.round(slerp(np.array([[0, 0, 0, 1.0]]), np.array([[0, 0, 1.0, 0]]), 0.5), 6).tolist()
+    [[0.0, 0.0, 0.707107, 0.707107]]
+    """
+    q0 = np.asarray(q0, dtype=np.float64)
+    q1 = np.asarray(q1, dtype=np.float64).copy()
+    d = np.einsum("ij,ij->i", q0, q1)
+    q1[d < 0] *= -1.0
+    d = np.abs(d)
+    theta = np.arccos(np.clip(d, -1.0, 1.0))
+    sin = np.sin(theta)
+    small = sin < 1e-9
+    a = np.where(small, 1.0 - t, np.sin((1.0 - t) * theta) / np.where(small, 1.0, sin))
+    b = np.where(small, t, np.sin(t * theta) / np.where(small, 1.0, sin))
+    out = a[:, None] * q0 + b[:, None] * q1
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def check_time(time, source="key") -> float:
+    """A key time: a finite number of seconds >= 0, or :class:`InputError`.
+
+    Examples
+    --------
+    >>> check_time(1)
+    1.0
+    """
+    if isinstance(time, (bool, np.bool_)):
+        raise InputError(f"time must be a number of seconds, got {time!r}", source)
+    try:
+        t = float(time)
+    except (TypeError, ValueError):
+        raise InputError(f"time must be a number of seconds, got {time!r}", source) from None
+    if not np.isfinite(t) or t < 0:
+        raise InputError(f"time must be a finite number of seconds >= 0, got {time!r}", source)
+    return t
+
+
+def pose_at(keys, t: float, default) -> np.ndarray:
+    """The pose at time ``t`` from sorted ``(time, pose)`` keys (``default`` when there are none).
+
+    Examples
+    --------
+    >>> keys = [(0.0, np.array([[0, 0, 0, 1.0]])), (2.0, np.array([[0, 0, 1.0, 0]]))]
+    >>> np.round(pose_at(keys, 1.0, None), 6).tolist(), pose_at(keys, 5.0, None).tolist()
+    ([[0.0, 0.0, 0.707107, 0.707107]], [[0.0, 0.0, 1.0, 0.0]])
+    """
+    if not keys:
+        return np.array(default, dtype=np.float64)
+    times = np.array([k[0] for k in keys])
+    if t <= times[0]:
+        return np.array(keys[0][1])
+    if t >= times[-1]:
+        return np.array(keys[-1][1])
+    i = int(np.searchsorted(times, t, side="right")) - 1
+    (t0, q0), (t1, q1) = keys[i], keys[i + 1]
+    return slerp(q0, q1, (t - t0) / (t1 - t0))
+
+
+def hemisphere_continuous(Qs) -> np.ndarray:
+    """Key poses ``(k, b, 4)`` with each key's quaternion signs flipped to lie within 90 degrees of the previous.
+
+    The same rotations; a player that interpolates the raw components or
+    does not take the shorter arc then still turns the short way.
+
+    Examples
+    --------
+    >>> hemisphere_continuous(np.array([[[0, 0, 0, 1.0]], [[0, 0, 0, -1.0]]])).tolist()
+    [[[0.0, 0.0, 0.0, 1.0]], [[-0.0, -0.0, -0.0, 1.0]]]
+    """
+    Q = np.array(Qs, dtype=np.float64)
+    for k in range(1, len(Q)):
+        d = np.einsum("ij,ij->i", Q[k - 1], Q[k])
+        Q[k][d < 0] *= -1.0
+    return Q
