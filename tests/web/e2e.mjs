@@ -223,9 +223,17 @@ await step('cut', async () => {
   const modelBefore = await apiModel();
   await click('button[data-mode=cut]');
   const before = await mark();
-  const [ox, oy] = await origin();
-  const x = W * 0.42 - 150;
-  await drag([ox + x, oy + Hh * 0.55 - 130], [ox + x + 10, oy + Hh * 0.55 + 130], 20);
+  // across the longest bone as shown (the model is shown posed, and a cut is drawn over what is shown)
+  const skC = await H(() => window.rigkit.state.skeleton);
+  let across = null;
+  for (const [h, t] of skC.bones) {
+    const a = await H((j) => window.rigkit.jointPage(j), h), c = await H((j) => window.rigkit.jointPage(j), t);
+    const L = Math.hypot(c[0] - a[0], c[1] - a[1]);
+    if (!across || L > across.L) across = { L, a, c };
+  }
+  const { a: ja, c: jc, L: jl } = across;
+  const mid = [ja[0] + 0.3 * (jc[0] - ja[0]), ja[1] + 0.3 * (jc[1] - ja[1])], nx = -(jc[1] - ja[1]) / jl, ny = (jc[0] - ja[0]) / jl;
+  await drag([mid[0] - 130 * nx, mid[1] - 130 * ny], [mid[0] + 130 * nx, mid[1] + 130 * ny], 20);
   await page.mouse.up();
   const timing = await waitOp(before);
   const ink = await H(() => { const c = document.getElementById('overlay'); const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i]) n++; return n; });
@@ -250,8 +258,17 @@ await step('edit', async () => {
   await click('#split');
   await waitOp(before);
   const afterSplit = (await apiModel()).bones;
-  // collapse the bone now under the same spot
-  await page.mouse.click(best.mid[0] + 0.2 * (best.L / 2), best.mid[1]);
+  // collapse one of the two halves: the bone (as shown now) whose middle is nearest the split point
+  const skS = await H(() => window.rigkit.state.skeleton);
+  let half = null;
+  for (let b = 0; b < skS.bones.length; b++) {
+    const a = await H((j) => window.rigkit.jointPage(j), skS.bones[b][0]);
+    const c = await H((j) => window.rigkit.jointPage(j), skS.bones[b][1]);
+    const mid = [(a[0] + c[0]) / 2, (a[1] + c[1]) / 2];
+    const d = Math.hypot(mid[0] - best.mid[0], mid[1] - best.mid[1]);
+    if (!half || d < half.d) half = { d, mid };
+  }
+  await page.mouse.click(half.mid[0], half.mid[1]);
   const selected2 = await H(() => window.rigkit.selectedBone());
   before = await mark();
   await click('#collapse');
@@ -297,6 +314,9 @@ await step('save_load', async () => {
   const m0 = await apiModel();
   const before = await mark();
   await click('#clear');
+  await page.waitForSelector('#dialog:not([hidden])', { timeout: 5000 }); // New asks first, in the page
+  results.dialogs.push(await H(() => document.getElementById('dialog-text').textContent));
+  await click('#dialog-ok');
   await waitOp(before);
   const cleared = await apiModel();
   const beforeUndo = await mark();
@@ -305,20 +325,28 @@ await step('save_load', async () => {
   const unclear = await apiModel();
   const beforeClear = await mark();
   await click('#clear');
+  await click('#dialog-ok');
   await waitOp(beforeClear);
   await page.setInputFiles('#load', file);
   await page.waitForFunction(() => /loaded|failed/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   const status = await H(() => document.getElementById('status').textContent);
   if (!status.startsWith('loaded')) throw new Error(status);
-  return { file, saved: m0, cleared, unclear, dialogs: results.dialogs.slice(), loaded: await apiModel() };
+  return { file, saved: m0, cleared, unclear, dialogs: results.dialogs.slice(), loaded: await apiModel(),
+    framing: await H(() => window.rigkit.framing()) };
 });
 
 await step('import', async () => {
+  const [ox, oy] = await origin();
+  for (let k = 0; k < 6; k++) await page.mouse.wheel(0, -400); // zoomed far in, over a corner: the model leaves the view
+  await page.mouse.move(ox + 20, oy + 20);
+  for (let k = 0; k < 4; k++) await page.mouse.wheel(0, -400);
+  await page.waitForTimeout(100);
+  const framingBefore = await H(() => window.rigkit.framing());
   await page.setInputFiles('#import', path.join(OUT, 'model.glb'));
   await page.waitForFunction(() => /imported|failed/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   const status = await H(() => document.getElementById('status').textContent);
   if (!status.startsWith('imported')) throw new Error(status);
-  return { model: await apiModel() };
+  return { model: await apiModel(), framing_before: framingBefore, framing: await H(() => window.rigkit.framing()) };
 });
 
 await step('view', async () => { // orbit with real mouse events, then show the posed model from an angle
@@ -357,6 +385,346 @@ await step('expired_op', async () => { // an operation sent for a session the se
   const status = await H(() => document.getElementById('status').textContent);
   return { status, before: m0, after: await apiModel() };
 });
+
+// ------------------------------------------------------- as artists use it (issue 12)
+const ops = () => H(() => window.rigkit.timings.length);
+/** click a button that sends one operation; the model after it */
+async function clickOp(selector) {
+  const before = await mark();
+  await click(selector);
+  await waitOp(before);
+  return apiModel();
+}
+const apiSession = () => H(async () => (await (await fetch('/api/session.json')).json()).operations.map((o) => o.op));
+/** New through its dialog; `answer` clicks OK (true) or Cancel (false) */
+async function newModel(answer) {
+  const before = await mark();
+  await click('#clear');
+  await page.waitForSelector('#dialog:not([hidden])', { timeout: 5000 });
+  await click(answer ? '#dialog-ok' : '#dialog-cancel');
+  if (answer) await waitOp(before);
+  else await page.waitForTimeout(150);
+}
+async function drawPart(pts) {
+  await click('button[data-mode=draw]');
+  const before = await mark();
+  await drawStroke(pts);
+  return waitOp(before);
+}
+const inside = (f, margin = 0) => f.model && f.model[0] >= f.canvas[0] - margin && f.model[1] >= f.canvas[1] - margin
+  && f.model[2] <= f.canvas[2] + margin && f.model[3] <= f.canvas[3] + margin;
+
+await step('new_confirm', async () => {
+  const m0 = await apiModel();
+  const n0 = await ops();
+  await newModel(false);
+  const cancelled = await apiModel();
+  const afterCancel = await ops();
+  await newModel(true);
+  const cleared = await apiModel();
+  const camera = await H(() => ({ zoom: window.rigkit.zoom, view: window.rigkit.view() }));
+  const undone = await clickOp('#undo');
+  await newModel(true);
+  return { before: m0, cancelled, ops_after_cancel: afterCancel - n0, cleared, camera, undone, final: await apiModel() };
+});
+
+// the point of part `target`'s skeleton (as shown) under page x, nearest to page y: where a leg should attach
+async function boneAt(target, x, y) {
+  return H(([t, px, py]) => {
+    const st = window.rigkit.state, bones = st.skeleton.bones, mine = new Set(st.parts[t].joints);
+    let best = null;
+    for (const [h, k] of bones) {
+      if (!mine.has(h) || !mine.has(k)) continue;
+      const a = window.rigkit.jointPage(h), c = window.rigkit.jointPage(k);
+      for (let i = 0; i <= 200; i++) {
+        const p = [a[0] + (c[0] - a[0]) * i / 200, a[1] + (c[1] - a[1]) * i / 200];
+        const d = Math.abs(p[0] - px) + 0.01 * Math.abs(p[1] - py);
+        if (!best || d < best.d) best = { d, p };
+      }
+    }
+    return best && best.p;
+  }, [target, x, y]);
+}
+// drag part `part` so that its joint nearest `toward` lands on `at` (page px); returns the joint's page position
+async function dropPart(part, at) {
+  const joints = await H((p) => window.rigkit.partJoints(p).map((j) => ({ j, p: window.rigkit.jointPage(j) })), part);
+  let best = null;
+  for (const q of joints) { const d = Math.hypot(q.p[0] - at[0], q.p[1] - at[1]); if (!best || d < best.d) best = { d, ...q }; }
+  const start = await H((p) => window.rigkit.partPage(p), part);
+  if (!start) throw new Error(`no visible point on part ${part}`);
+  const end = [start[0] + at[0] - best.p[0], start[1] + at[1] - best.p[1]];
+  const before = await mark();
+  await drag(start, end, 12);
+  const preview = await H(() => window.rigkit.snapPreview());
+  await page.mouse.up();
+  const timing = await waitOp(before);
+  return { preview, timing };
+}
+// the page distance from `at` to the nearest joint of the (merged) skeleton
+const nearestJointTo = (at) => H((p) => {
+  const n = window.rigkit.state.skeleton.joints.length;
+  let d = Infinity;
+  for (let j = 0; j < n; j++) { const q = window.rigkit.jointPage(j); d = Math.min(d, Math.hypot(q[0] - p[0], q[1] - p[1])); }
+  return d;
+}, at);
+
+await step('creature', async () => { // body, head, two legs, tail: drawn, each merged where it is dropped
+  const cx = W * 0.45, cy = Hh * 0.42;
+  const draws = [];
+  draws.push(await drawPart(blob(cx, cy, 170, 48, 220))); // body
+  draws.push(await drawPart(blob(cx + 250, cy - 70, 48, 42, 160))); // head, up and right
+  draws.push(await drawPart(blob(cx - 70, cy + 150, 20, 62, 150))); // a leg under the body's middle-left
+  draws.push(await drawPart(blob(cx + 80, cy + 150, 20, 62, 150))); // a leg under the body's middle-right
+  draws.push(await drawPart(blob(cx - 260, cy - 40, 75, 14, 150))); // tail, left
+  const [ox, oy] = await origin();
+  await click('button[data-mode=merge]');
+  const merges = [];
+  // the head onto the body's right end, the legs under the middle, the tail onto the left end
+  const targets = [[cx + 160, cy - 10], [cx - 70, cy + 10], [cx + 80, cy + 10], [cx - 160, cy]];
+  for (const [tx, ty] of targets) {
+    const at = await boneAt(0, ox + tx, oy + ty);
+    const r = await dropPart(1, at);
+    merges.push({ ...r, at, attached_px: await nearestJointTo(at), parts: (await apiModel()).parts });
+  }
+  return { draws, merges, model: await apiModel() };
+});
+
+// the bone whose tip is lowest on the page (a foot): {b, h, t, p: the tip's page position}
+async function lowestTip() {
+  const st = await H(() => window.rigkit.state);
+  let foot = null;
+  for (let b = 0; b < st.skeleton.bones.length; b++) {
+    const [h, t] = st.skeleton.bones[b];
+    const p = await H((j) => window.rigkit.jointPage(j), t);
+    if (!foot || p[1] > foot.p[1]) foot = { b, h, t, p };
+  }
+  return foot;
+}
+
+await step('pose_kept', async () => { // pose a leg, then add another part: the pose stays, as shown
+  await click('button[data-mode=pose]');
+  const foot = await lowestTip();
+  const hp = await H((j) => window.rigkit.jointPage(j), foot.h);
+  const dx = foot.p[0] - hp[0], dy = foot.p[1] - hp[1], c = Math.cos(0.7), s = Math.sin(0.7);
+  await H(() => window.rigkit.takeMoveToFrame());
+  const before = await mark();
+  await drag(foot.p, [hp[0] + c * dx - s * dy, hp[1] + s * dx + c * dy], 15);
+  const moveToFrame = await H(() => window.rigkit.takeMoveToFrame());
+  await page.mouse.up();
+  const poseTiming = await waitOp(before);
+  const posedBefore = await H(() => window.rigkit.skinnedPositions());
+  const poseBefore = await H(() => window.rigkit.state.pose);
+  const drawn = await drawPart(blob(W * 0.85, Hh * 0.2, 30, 30, 120)); // a new part, away from the creature
+  const posedAfter = await H(() => window.rigkit.skinnedPositions());
+  const poseAfter = await H(() => window.rigkit.state.pose);
+  let moved = 0;
+  for (let i = 0; i < posedBefore.length; i++) moved = Math.max(moved, Math.abs(posedAfter[i] - posedBefore[i]));
+  let rotated = 0;
+  for (const q of poseBefore) rotated = Math.max(rotated, Math.hypot(q[0], q[1], q[2]));
+  return { bone: foot.b, pose_timing: poseTiming, move_to_frame_ms: moveToFrame, drawn, rotated, old_vertices: posedBefore.length / 3,
+    old_vertices_moved: moved, pose_before: poseBefore, pose_after: poseAfter.slice(0, poseBefore.length) };
+});
+
+await step('cut_tail', async () => { // a short cut across the tail: the tail becomes its own part, then is deleted
+  const m0 = await apiModel();
+  await click('button[data-mode=cut]');
+  const [ox, oy] = await origin();
+  const x = W * 0.45 - 215, y = Hh * 0.42 - 40;
+  const before = await mark();
+  await drag([ox + x, oy + y - 40], [ox + x + 4, oy + y + 40], 10);
+  await page.mouse.up();
+  const timing = await waitOp(before);
+  return { before: m0, timing, model: await apiModel() };
+});
+
+await step('select_ops', async () => { // select the last part; duplicate, mirror, delete (key and button); undo
+  await click('button[data-mode=select]');
+  const m0 = await apiModel();
+  const last = m0.parts - 1;
+  const at = await H((p) => window.rigkit.partPage(p), last);
+  if (!at) throw new Error('no visible point on the last part');
+  await page.mouse.click(at[0], at[1]);
+  const selected = await H(() => window.rigkit.selectedPart());
+  const duplicated = await clickOp('#duplicate-part');
+  const mirrored = await clickOp('#mirror-part');
+  const selectedAfterMirror = await H(() => window.rigkit.selectedPart());
+  let b = await mark();
+  await page.keyboard.press('Delete');
+  await waitOp(b);
+  const deleted = await apiModel();
+  const undone = await clickOp('#undo');
+  // the loose tail goes: select it and press the toolbar's Delete
+  const at2 = await H((p) => window.rigkit.partPage(p), last);
+  await page.mouse.click(at2[0], at2[1]);
+  b = await mark();
+  await click('#delete-part');
+  await waitOp(b);
+  return { before: m0, selected, duplicated, mirrored, selected_after_mirror: selectedAfterMirror, deleted, undone,
+    tail_deleted: await apiModel(), log: await apiSession() };
+});
+
+await step('keyframes', async () => { // three keys, play: the shown pose changes over time; export the animation
+  await click('button[data-mode=pose]');
+  const foot = await lowestTip();
+  const keyAt = async (time, angle) => {
+    await page.fill('#time', String(time));
+    if (angle) {
+      const tp = await H((j) => window.rigkit.jointPage(j), foot.t), hp = await H((j) => window.rigkit.jointPage(j), foot.h);
+      const dx = tp[0] - hp[0], dy = tp[1] - hp[1], c = Math.cos(angle), s = Math.sin(angle);
+      const b0 = await mark();
+      await drag(tp, [hp[0] + c * dx - s * dy, hp[1] + s * dx + c * dy], 8);
+      await page.mouse.up();
+      await waitOp(b0);
+    }
+    const b1 = await mark();
+    await page.keyboard.press('k');
+    await waitOp(b1);
+  };
+  await keyAt(0, 0);
+  await keyAt(1, 0.8);
+  await keyAt(2, -1.4);
+  const keys = await H(() => window.rigkit.state.keys);
+  // scrub to 0.5: the pose shown is between the first two keys
+  await page.fill('#time', '0.5');
+  await page.waitForTimeout(300);
+  const scrubbed = await H(() => window.rigkit.shownPose());
+  await page.fill('#time', '0');
+  await click('#play');
+  const samples = [];
+  for (let k = 0; k < 4; k++) {
+    await page.waitForTimeout(350);
+    samples.push(await H(() => ({ time: window.rigkit.time, playing: window.rigkit.playing, pose: window.rigkit.shownPose(),
+      first: window.rigkit.skinnedPositions().slice(0, 3 * 400) })));
+  }
+  await click('#play'); // pause
+  const paused = await H(() => window.rigkit.playing);
+  const files = {};
+  for (const [id, name] of [['#export', 'animated.glb'], ['#export-posed', 'posed.glb'], ['#export-obj', 'posed.obj']]) {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), click(id)]);
+    files[id] = path.join(OUT, name);
+    await dl.saveAs(files[id]);
+  }
+  return { bone: foot.b, keys, scrubbed, samples, paused, files, log: await apiSession() };
+});
+
+await step('touch', async () => { // one finger draws (no orbit); a pinch zooms and submits nothing; two fingers cancel
+  await newModel(true);
+  await click('button[data-mode=draw]');
+  const cdp = await ctx.newCDPSession(page);
+  const [ox, oy] = await origin();
+  const touch = (type, pts) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([x, y], id) => ({ x: ox + x, y: oy + y, id })) });
+  const view0 = await H(() => window.rigkit.view());
+  const pts = blob(W * 0.5, Hh * 0.5, 140, 60, 60);
+  let before = await mark();
+  await touch('touchStart', [pts[0]]);
+  for (const p of pts.slice(1)) await touch('touchMove', [p]);
+  await touch('touchEnd', []);
+  const drawn = await waitOp(before);
+  const view1 = await H(() => window.rigkit.view());
+  const afterDraw = await apiModel();
+  // pinch: two fingers apart
+  before = await mark();
+  const c = [W * 0.5, Hh * 0.5];
+  await touch('touchStart', [[c[0] - 40, c[1]], [c[0] + 40, c[1]]]);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', [[c[0] - 40 - 12 * k, c[1]], [c[0] + 40 + 12 * k, c[1]]]);
+  await touch('touchEnd', []);
+  await page.waitForTimeout(400);
+  const afterPinch = { ops: (await mark()).t - before.t, errors: (await mark()).e - before.e, view: await H(() => window.rigkit.view()), model: await apiModel() };
+  // a stroke begun with one finger, then a second finger lands: the stroke is dropped
+  before = await mark();
+  await touch('touchStart', [[200, 200]]);
+  for (let k = 1; k <= 8; k++) await touch('touchMove', [[200 + 10 * k, 200 + 4 * k]]);
+  const partial = await H(() => window.rigkit.strokeLength());
+  await touch('touchStart', [[280, 232], [400, 300]]);
+  for (let k = 1; k <= 5; k++) await touch('touchMove', [[280 + 5 * k, 232], [400 - 5 * k, 300]]);
+  await touch('touchEnd', []);
+  await page.waitForTimeout(400);
+  const afterTwo = { ops: (await mark()).t - before.t, errors: (await mark()).e - before.e, partial, stroke: await H(() => window.rigkit.strokeLength()),
+    model: await apiModel() };
+  await cdp.detach();
+  return { view0, view1, drawn, afterDraw, afterPinch, afterTwo };
+});
+
+await step('framing', async () => { // the F key frames the model after zooming away from it
+  const [ox, oy] = await origin();
+  await page.mouse.move(ox + 10, oy + 10);
+  for (let k = 0; k < 8; k++) await page.mouse.wheel(0, -400);
+  await page.waitForTimeout(100);
+  const away = await H(() => window.rigkit.framing());
+  await page.keyboard.press('f');
+  await page.waitForTimeout(100);
+  return { away, framed: await H(() => window.rigkit.framing()) };
+});
+
+await step('keys_and_errors', async () => { // Escape cancels a stroke; Ctrl+Shift+Z redoes; an error is shown in the page
+  await click('button[data-mode=draw]');
+  const [ox, oy] = await origin();
+  let before = await mark();
+  await page.mouse.move(ox + 100, oy + 100);
+  await page.mouse.down();
+  for (let k = 1; k < 20; k++) await page.mouse.move(ox + 100 + 8 * k, oy + 100 + 3 * Math.sin(k));
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  await page.waitForTimeout(200);
+  const escaped = { ops: (await mark()).t - before.t, stroke: await H(() => window.rigkit.strokeLength()) };
+  const m0 = await apiModel();
+  before = await mark();
+  await page.keyboard.press('Control+z');
+  await waitOp(before);
+  const undone = await apiModel();
+  before = await mark();
+  await page.keyboard.press('Control+Shift+Z');
+  await waitOp(before);
+  const redone = await apiModel();
+  // a cut that misses the model: refused, and said so over the view
+  await click('button[data-mode=cut]');
+  before = await mark();
+  await drag([ox + 8, oy + Hh - 60], [ox + 12, oy + Hh - 10], 5);
+  await page.mouse.up();
+  await page.waitForFunction((b) => window.rigkit.errors.length > b.e || window.rigkit.timings.length > b.t, before, { timeout: 20000 });
+  await click('button[data-mode=draw]');
+  const toast = await H(() => ({ shown: !document.getElementById('toast').hidden, text: document.getElementById('toast-text').textContent }));
+  // help: the ? key opens it, Escape closes it
+  await page.keyboard.press('?');
+  const helpOpen = await H(() => !document.getElementById('help').hidden);
+  await page.keyboard.press('Escape');
+  const helpClosed = await H(() => document.getElementById('help').hidden);
+  // with Weights on, a click on a bone picks it for the heat map in any mode (here Draw), and draws nothing
+  await page.check('#weights');
+  const skW = await H(() => window.rigkit.state.skeleton);
+  const last = skW.bones.length - 1;
+  const wa = await H((j) => window.rigkit.jointPage(j), skW.bones[last][0]), wc = await H((j) => window.rigkit.jointPage(j), skW.bones[last][1]);
+  before = await mark();
+  await page.mouse.click((wa[0] + wc[0]) / 2, (wa[1] + wc[1]) / 2);
+  await page.waitForTimeout(200);
+  const weightsPick = { bone: last, selected: await H(() => window.rigkit.selectedBone()), ops: (await mark()).t - before.t, mode: await H(() => window.rigkit.mode) };
+  await page.uncheck('#weights');
+  // a stroke released while another operation runs waits its turn (both become parts)
+  before = await mark();
+  const n0 = (await apiModel()).parts;
+  await drawStroke(blob(W * 0.22, Hh * 0.3, 130, 80, 80)); // (large enough at the framed zoom)
+  await drawStroke(blob(W * 0.78, Hh * 0.7, 130, 80, 80));
+  await page.waitForFunction((b) => window.rigkit.timings.length + window.rigkit.errors.length >= b.t + b.e + 2 && window.rigkit.ops === 0, before, { timeout: 30000 });
+  const queued = { parts_before: n0, parts_after: (await apiModel()).parts, errors: (await mark()).e - before.e };
+  return { escaped, before: m0, undone, redone, toast, helpOpen, helpClosed, weightsPick, queued };
+});
+
+await step('phone', async () => { // 390 x 844 at 3 device pixels per CSS pixel: a slim toolbar, a sharp canvas
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM, headless: true,
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking'] });
+  const phoneCtx = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+  const phone = await phoneCtx.newPage();
+  await phone.goto(URL_);
+  await phone.waitForFunction(() => window.rigkit && window.rigkit.ready, null, { timeout: 30000 });
+  const m = await phone.evaluate(() => ({ toolbar: document.getElementById('toolbar').getBoundingClientRect().height, height: window.innerHeight,
+    width: window.innerWidth, pixels: window.rigkit.pixels() }));
+  await phone.screenshot({ path: path.join(OUT, 'phone.png') });
+  await phone.click('#menu');
+  const menu = await phone.evaluate(() => ({ exportVisible: !!document.getElementById('export').offsetParent }));
+  await browser.close();
+  return { ...m, menu };
+});
+
 save();
 await ctx.close();
 fs.rmSync(profile, { recursive: true, force: true });

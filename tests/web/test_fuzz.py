@@ -128,6 +128,13 @@ def valid_requests(counts):
                  {"op": "pose", "rotations": [[0, 0, 0.1, 1]] * counts["bones"]}]
     if counts["parts"] > 1:
         reqs.append({"op": "merge", "part": 1, "target": 0, "offset": [0.0, 0.0, 0.0]})
+    if counts["parts"]:
+        last = counts["parts"] - 1
+        reqs += [{"op": "delete_part", "part": last}, {"op": "key", "time": 0.5}, {"op": "unkey", "time": 0.5}]
+    if 0 < counts["parts"] < 4:  # copies only while the model is small (every later request works on all of it)
+        reqs += [{"op": "duplicate_part", "part": last, "offset": [0.2, 0.0, 0.0],
+                  "view": {"canvas": [800, 600], "quat": [0, 0, 0, 1]}},
+                 {"op": "mirror_part", "part": last, "copy": True, "view": {"quat": [0, 0.3826834, 0, 0.9238795]}}]
     return reqs
 
 
@@ -179,6 +186,13 @@ def raw_mutation(body: bytes, rng: random.Random) -> bytes:
     if k < 0.8:
         return b"[" * DEEP + b"]" * DEEP
     return body.replace(b"]", b"]" * 3, 1)
+
+
+def test_the_fuzz_covers_every_operation():
+    from rigkit.web.protocol import OPERATIONS
+
+    covered = {r["op"] for r in valid_requests({"parts": 2, "bones": 3})} | {r["op"] for r in valid_requests({"parts": 5, "bones": 3})}
+    assert covered == set(OPERATIONS) - {"clear"}, set(OPERATIONS) - covered  # clear: the "nasty" value {"op": "clear"}
 
 
 def test_fuzzed_requests_never_500_leak_or_change_the_model(capped):

@@ -166,7 +166,8 @@ def test_every_saved_session_loads_back(live_server):
     obj = (EXAMPLES / "creature.obj").read_text()
     tgf = (EXAMPLES / "creature.tgf").read_text()
     body = len(json.dumps({"obj": obj, "tgf": tgf}))
-    tight = live_server(warm=False, max_upload=2 * body)
+    # the upload fits, its (compact) session file does not: about 1.8 times the OBJ and TGF for this small rig
+    tight = live_server(warm=False, max_upload=int(1.2 * body))
     status, _, st = tight.json("POST", "/api/import?format=obj", json_body={"obj": obj, "tgf": tgf})
     assert status == 400 and "max_upload" in st["error"], st
     roomy = live_server(warm=False, max_upload=40 * body)

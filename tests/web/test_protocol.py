@@ -184,16 +184,49 @@ def test_every_endpoint_and_operation_answers_as_documented(live_server):
     assert len(st["parts"]) == 2
     assert run({"op": "undo"})["can_redo"]
     assert not run({"op": "redo"})["can_redo"]
+    # parts: duplicate, mirror (a copy, then in place), delete
+    n = len(st["parts"])
+    st = run({"op": "duplicate_part", "part": 0, "offset": [0.3, 0.0, 0.0], "view": view})
+    assert len(st["parts"]) == n + 1
+    st = run({"op": "mirror_part", "part": n, "view": view})
+    assert len(st["parts"]) == n + 2
+    st = op({"op": "mirror_part", "part": n + 1, "copy": False})
+    assert len(st["parts"]) == n + 2
+    st = run({"op": "delete_part", "part": n + 1})
+    assert len(st["parts"]) == n + 1
+    # keyframes: two keys, the sampled animation (a read: never recorded), a key removed
+    nb = len(st["skeleton"]["bones"])
+    run({"op": "pose", "rotations": [[0, 0, 0, 1]] * nb})
+    assert run({"op": "key", "time": 0})["keys"] == [0.0]
+    run({"op": "pose", "rotations": [[0, 0, 0.3, 1]] + [[0, 0, 0, 1]] * (nb - 1)})
+    st = run({"op": "key", "time": 1.0})
+    assert st["keys"] == [0.0, 1.0]
+    status, _, anim = server.json("GET", "/api/animation?fps=10", sid=sid)
+    assert status == 200 and anim["frames"] == 11 and anim["bones"] == nb and anim["keys"] == [0.0, 1.0]
+    Q = np.frombuffer(base64.b64decode(anim["poses"]), "<f4").reshape(11, nb, 4)
+    assert np.allclose(Q[0, 0], [0, 0, 0, 1], atol=1e-6) and np.allclose(np.linalg.norm(Q, axis=2), 1, atol=1e-5)
+    assert 0 < Q[5, 0, 2] < Q[10, 0, 2]  # halfway between the keys, on the way
+    assert server.json("GET", "/api/model", sid=sid)[2]["rev"] == st["rev"]  # the read changed nothing
+    assert server.json("GET", "/api/animation?fps=0", sid=sid)[0] == 400
+    op({"op": "unkey", "time": 0.5}, 400)  # no key there
+    assert run({"op": "unkey", "time": 1.0})["keys"] == [0.0]
+    run({"op": "key", "time": 1.0})
     # files
     status, headers, glb = server.request("GET", "/api/export.glb", sid=sid)
     assert status == 200 and headers["Content-Type"] == "model/gltf-binary" and glb[:4] == b"glTF"
+    for query in ("?posed=1", "?animation=0", "?posed=1&animation=0"):
+        status, headers, other = server.request("GET", "/api/export.glb" + query, sid=sid)
+        assert status == 200 and other[:4] == b"glTF"
+    assert server.request("GET", "/api/export.glb?posed=yes", sid=sid)[0] == 400
+    status, headers, obj_text = server.request("GET", "/api/export.obj", sid=sid)
+    assert status == 200 and obj_text.count(b"\nv ") + obj_text.startswith(b"v ") == st["mesh"]["n_vertices"]
     status, headers, session = server.request("GET", "/api/session.json", sid=sid)
     assert status == 200 and headers["Content-Type"].startswith("application/json")
     status, _, st = server.json("POST", "/api/session.json", data=session, sid=sid)
     assert status == 200
     _check_state(st)
     status, _, st = server.json("POST", "/api/import?format=glb", data=glb, sid=sid)
-    assert status == 200 and len(st["parts"]) == 2
+    assert status == 200 and len(st["parts"]) == n + 1  # one part per skeleton tree
     obj = "v 0 0 0\nv 0.4 0 0\nv 0 0.4 0\nv 0 0 0.4\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
     status, _, st = server.json("POST", "/api/import?format=obj", json_body={"obj": obj, "tgf": "1 0.05 0.05 0.05\n2 0.1 0.1 0.1\n#\n1 2\n"},
                                 sid=sid)

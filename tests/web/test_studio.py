@@ -215,3 +215,37 @@ def test_import_errors_name_the_upload_not_a_path():
     with pytest.raises(InputError, match=r"^import\.glb: not a binary glTF"):
         st.import_glb(b"solid stl")
     assert st.n_parts == 0 and st.rev == 0
+
+
+def test_a_large_obj_import_saves_and_loads_back(live_server, data_dir):
+    """Issue 13 #10: a large imported rig (the elephant subdivided twice: 96k vertices, a 7 MB OBJ) saves to a compact
+    session file that the studio loads back bit for bit, within the upload limit (which is not raised: 32 MiB
+    already takes the issue's 12.5 MB OBJ, and its compact session is about 1.7 times the OBJ, ~21 MB)."""
+    import io
+    import json
+
+    from rigkit.field.quad.pipeline import midpoint_subdivide
+    from rigkit.io.meshes import read_mesh, write_mesh
+    from rigkit.web.protocol import LIMITS
+
+    m = read_mesh(data_dir / "rigs" / "elephant" / "elephant.obj")
+    V, F = m.V, m.F
+    for _ in range(2):
+        V, F, _parent = midpoint_subdivide(V, F)
+    buf = io.StringIO()
+    write_mesh(buf, Mesh(V, F), format="obj")
+    obj = buf.getvalue()
+    assert len(V) > 90_000 and len(obj) > 6e6
+    server = live_server(warm=False)
+    body = {"obj": obj, "tgf": (data_dir / "rigs" / "elephant" / "elephant.tgf").read_text()}
+    status, sid, st = server.json("POST", "/api/import?format=obj", json_body=body)
+    assert status == 200 and st["mesh"]["n_vertices"] == len(V), st.get("error")
+    status, _, session = server.request("GET", "/api/session.json", sid=sid)
+    assert status == 200 and len(session) < LIMITS["max_upload"]
+    assert len(session) < 2.2 * len(obj)  # compact: not the 76 MB of the old list encoding
+    assert json.loads(session)["operations"][0]["op"] == "import_rig"
+    status, sid2, back = server.json("POST", "/api/session.json", data=session, headers={"Content-Type": "application/json"})
+    assert status == 200 and sid2 != sid
+    for key in ("position", "index"):
+        assert back["mesh"][key] == st["mesh"][key]
+    assert back["skin"] == st["skin"] and back["skeleton"] == st["skeleton"]

@@ -11,7 +11,7 @@
  * The model's state, as every change answers it (docs/web-api.md, "The state").
  * @typedef {{rev: number, op_ms: number, can_undo: boolean, can_redo: boolean, mesh: MeshState | null,
  *   skeleton: SkeletonState | null, skin: SkinState | null, parts: PartState[], pose: number[][] | null,
- *   posed_position?: string}} State
+ *   keys: number[], posed_position?: string}} State
  */
 /** @typedef {{canvas: number[], quat: number[], target: number[], scale: number}} View */
 /** An operation of POST /api/op: `{op, ...fields}`. @typedef {{op: string} & Record<string, unknown>} OpRequest */
@@ -88,8 +88,24 @@ export const getModel = async () => (await request('/api/model')).json();
  */
 export const postOp = (req) => request('/api/op', { method: 'POST', json: req });
 
-/** @returns {Promise<Blob>} */
-export const exportGlb = async () => (await request('/api/export.glb')).blob();
+/**
+ * GET /api/export.glb: in the rest pose with the animation, or in the current pose.
+ * @param {{posed?: boolean, animation?: boolean}} [opts]
+ * @returns {Promise<Blob>}
+ */
+export const exportGlb = async ({ posed = false, animation = true } = {}) =>
+  (await request(`/api/export.glb?posed=${posed ? 1 : 0}&animation=${animation ? 1 : 0}`)).blob();
+
+/** @returns {Promise<Blob>} the posed mesh as OBJ */
+export const exportObj = async () => (await request('/api/export.obj')).blob();
+
+/**
+ * The keyframed animation sampled at `fps` (a read: records nothing).
+ * @typedef {{keys: number[], fps: number, frames: number, bones: number, poses: string}} Animation
+ * @param {number} fps
+ * @returns {Promise<Animation>}
+ */
+export const getAnimation = async (fps) => (await request(`/api/animation?fps=${fps}`)).json();
 
 /** @returns {Promise<Blob>} */
 export const saveSession = async () => (await request('/api/session.json')).blob();

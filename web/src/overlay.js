@@ -20,15 +20,19 @@ export class StrokeOverlay {
     this.drawnUpTo = 0;
     this.queued = false;
     this.inked = false;
+    /** device pixels per canvas pixel (sharp strokes on high-density screens) */
+    this.ratio = 1;
   }
 
   /**
-   * @param {number} w
+   * @param {number} w canvas pixels
    * @param {number} h
+   * @param {number} [ratio] device pixels per canvas pixel
    */
-  resize(w, h) {
-    this.canvas.width = w;
-    this.canvas.height = h;
+  resize(w, h, ratio = 1) {
+    this.ratio = ratio;
+    this.canvas.width = Math.round(w * ratio);
+    this.canvas.height = Math.round(h * ratio);
   }
 
   /** Points in the current stroke (0 without one). */
@@ -95,12 +99,14 @@ export class StrokeOverlay {
     const stroke = this.points, ctx = this.ctx;
     if (!stroke) { this.clear(); return; }
     this.inked = true;
+    ctx.setTransform(this.ratio, 0, 0, this.ratio, 0, 0); // the bitmap reset by clear() forgets it
     ctx.strokeStyle = this.style === 'line' ? '#ff6b6b' : '#7fd4ff';
     ctx.lineWidth = 2;
     ctx.lineCap = 'round';
     if (this.style === 'line') { // a straight line from the press point
       const a = stroke[0], b = stroke[stroke.length - 1];
       this.canvas.width = this.canvas.width;
+      ctx.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
       ctx.strokeStyle = '#ff6b6b'; ctx.lineWidth = 2; ctx.lineCap = 'round';
       ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.stroke();
       return;

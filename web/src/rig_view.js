@@ -38,8 +38,8 @@ export class RigView {
     /** @type {number[][] | null} the pose being shown: one [x, y, z, w] per bone */
     this.quats = null;
     this.selectedBone = -1;
-    /** show the pose (pose and view tools) or the rest pose (editing tools) */
-    this.showPose = false;
+    /** the selected part (-1: none), tinted blue */
+    this.selectedPart = -1;
     /** colour the mesh by the selected bone's weight */
     this.heatmap = false;
     /** @type {{joint: number, pos: THREE.Vector3} | null} a joint drawn where it is being dragged */
@@ -48,13 +48,16 @@ export class RigView {
     this.partPreview = null;
 
     this.material = new THREE.MeshStandardMaterial({ color: 0xd9b38c, roughness: 0.65, metalness: 0.0, flatShading: false });
-    // a part being dragged (merge) moves on the GPU: its vertices get `dragOffset`
-    this.dragUniforms = { dragPart: { value: -1 }, dragOffset: { value: new THREE.Vector3() } };
+    // a part being dragged (merge) moves on the GPU: its posed vertices get `dragOffset`; the selected part is tinted
+    this.dragUniforms = { dragPart: { value: -1 }, dragOffset: { value: new THREE.Vector3() }, selPart: { value: -1 } };
     this.material.onBeforeCompile = (shader) => {
       Object.assign(shader.uniforms, this.dragUniforms);
       shader.vertexShader = shader.vertexShader
-        .replace('#include <common>', '#include <common>\nattribute float partId;\nuniform float dragPart;\nuniform vec3 dragOffset;')
-        .replace('#include <begin_vertex>', '#include <begin_vertex>\nif (abs(partId - dragPart) < 0.5) transformed += dragOffset;');
+        .replace('#include <common>', '#include <common>\nattribute float partId;\nuniform float dragPart;\nuniform vec3 dragOffset;\nuniform float selPart;\nvarying float vSel;')
+        .replace('#include <skinning_vertex>', '#include <skinning_vertex>\nif (abs(partId - dragPart) < 0.5) transformed += dragOffset;\nvSel = abs(partId - selPart) < 0.5 ? 1.0 : 0.0;');
+      shader.fragmentShader = shader.fragmentShader
+        .replace('#include <common>', '#include <common>\nvarying float vSel;')
+        .replace('#include <color_fragment>', '#include <color_fragment>\ndiffuseColor.rgb = mix(diffuseColor.rgb, vec3(0.35, 0.6, 1.0), 0.5 * vSel);');
     };
     this.jointGeo = new THREE.SphereGeometry(1, 12, 8);
     this.jointMat = new THREE.MeshBasicMaterial({ color: 0xffe066, depthTest: false, transparent: true });
@@ -133,10 +136,9 @@ export class RigView {
       this.tree = sk;
       this.quats = (st.pose && st.pose.length === nb) ? st.pose.map((q) => q.slice()) : bones.map(() => REST.slice());
       // joints and bones drawn on top of the mesh
-      const r = 0.012 * this.diag;
       this.jointMeshes = C.map((c, j) => {
         const s = new THREE.Mesh(this.jointGeo, this.jointMat);
-        s.scale.setScalar(r); s.renderOrder = 11; s.userData.joint = j;
+        s.renderOrder = 11; s.userData.joint = j;
         this.skelGroup.add(s);
         return s;
       });
@@ -147,6 +149,7 @@ export class RigView {
       this.boneLines.frustumCulled = false;
       this.skelGroup.add(this.boneLines);
       if (this.selectedBone >= nb) this.selectedBone = -1;
+      if (this.selectedPart >= st.parts.length) this.setSelectedPart(-1);
     } else {
       mesh = new THREE.Mesh(geo, this.material);
     }
@@ -159,12 +162,12 @@ export class RigView {
     this.view.requestRender();
   }
 
-  /** The shown rotations: the pose when `showPose`, the rest pose while editing. */
+  /** Show the rotations of `quats` (the model is always shown in its current pose, in every mode). */
   applyPose() {
     if (!this.bones.length || !this.mesh || !this.quats) return;
     const quats = this.quats;
     this.bones.forEach((bone, b) => {
-      const q = this.showPose ? quats[b] : REST;
+      const q = quats[b];
       bone.quaternion.set(q[0], q[1], q[2], q[3]);
     });
     this.mesh.updateMatrixWorld(true);
@@ -201,13 +204,26 @@ export class RigView {
     return out;
   }
 
+  /**
+   * The skinning matrix that moves joint `j` from its rest position to where it is shown (as `posedJoints` does).
+   * @param {number} j
+   */
+  jointSkin(j) {
+    const bones = this.tree?.bones ?? [];
+    let b = bones.findIndex(([, t]) => t === j);
+    if (b < 0) b = bones.findIndex(([h], k) => h === j && /** @type {SkeletonState} */ (this.tree).parents[k] < 0);
+    return b < 0 ? new THREE.Matrix4() : this.boneSkin(b);
+  }
+
   /** Move the joint spheres and bone lines to the posed joints (before every frame). */
   updateSkeleton() {
     const lines = this.boneLines, tree = this.tree;
     if (!lines || !tree) return;
     const P = this.posedJoints();
     if (this.jointPreview) P[this.jointPreview.joint] = this.jointPreview.pos.clone();
-    P.forEach((p, j) => this.jointMeshes[j].position.copy(p));
+    // joints 5 screen pixels in radius at any zoom and model size
+    const r = 5 / (this.view.baseScale * this.view.camera.zoom);
+    P.forEach((p, j) => { this.jointMeshes[j].position.copy(p); this.jointMeshes[j].scale.setScalar(r); });
     const a = /** @type {THREE.BufferAttribute} */ (lines.geometry.attributes.position);
     tree.bones.forEach(([h, t], b) => { a.setXYZ(2 * b, P[h].x, P[h].y, P[h].z); a.setXYZ(2 * b + 1, P[t].x, P[t].y, P[t].z); });
     a.needsUpdate = true;
@@ -324,6 +340,35 @@ export class RigView {
     const parts = this.state?.parts ?? [];
     for (let i = 0; i < parts.length; i++) if ((parts[i].joints ?? this.partJoints(i)).includes(j)) return i;
     return -1;
+  }
+
+  /**
+   * Tint a part as selected (-1: none).
+   * @param {number} part
+   */
+  setSelectedPart(part) {
+    this.selectedPart = part;
+    this.dragUniforms.selPart.value = part;
+    this.view.requestRender();
+  }
+
+  /**
+   * The bounding box of the model as shown (posed), in world units; null when empty.
+   * @returns {THREE.Box3 | null}
+   */
+  shownBox() {
+    const mesh = this.mesh;
+    if (!mesh) return null;
+    const box = new THREE.Box3();
+    const v = new THREE.Vector3(), pos = /** @type {THREE.BufferAttribute} */ (mesh.geometry.attributes.position);
+    const skinned = mesh instanceof THREE.SkinnedMesh;
+    const step = Math.max(1, Math.floor(pos.count / 4000)); // a sample is enough to frame
+    for (let i = 0; i < pos.count; i += step) {
+      v.fromBufferAttribute(pos, i);
+      if (skinned) /** @type {THREE.SkinnedMesh} */ (mesh).applyBoneTransform(i, v);
+      box.expandByPoint(v);
+    }
+    return box;
   }
 
   /**

@@ -15,7 +15,9 @@ export class SceneView {
     this.canvas = canvas;
     this.stage = stage;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
-    this.renderer.setPixelRatio(1);
+    // sharp on high-density screens (phones: 2-3); capped at 2, which is sharp enough and keeps the fill rate sane
+    this.pixelRatio = Math.min(2, window.devicePixelRatio || 1);
+    this.renderer.setPixelRatio(this.pixelRatio);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0x262b31);
     this.scene.add(new THREE.HemisphereLight(0xdde6f0, 0x40362e, 1.6));
@@ -34,6 +36,8 @@ export class SceneView {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;
     this.controls.target.set(0, 0, 0);
+    // touch: one finger (or a pen) belongs to the active tool, two fingers orbit and pinch-zoom
+    this.controls.touches = { ONE: /** @type {THREE.TOUCH} */ (-1), TWO: THREE.TOUCH.DOLLY_ROTATE };
     /** pixels per model unit at zoom 1 (set from the canvas at the first layout) */
     this.baseScale = 1;
     this.size = { w: 1, h: 1 };
@@ -125,12 +129,52 @@ export class SceneView {
   }
 
   /**
-   * Which mouse buttons orbit: the left one too when `leftOrbits` (the view tool).
+   * Which mouse buttons orbit: the left one (and one finger) too when `leftOrbits` (the view tool).
    * @param {boolean} leftOrbits
    */
   setOrbitButtons(leftOrbits) {
     this.controls.mouseButtons = leftOrbits
       ? { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: THREE.MOUSE.PAN }
       : { LEFT: /** @type {THREE.MOUSE} */ (-1), MIDDLE: THREE.MOUSE.DOLLY, RIGHT: THREE.MOUSE.ROTATE };
+    this.controls.touches = { ONE: leftOrbits ? THREE.TOUCH.ROTATE : /** @type {THREE.TOUCH} */ (-1), TWO: THREE.TOUCH.DOLLY_ROTATE };
+  }
+
+  /** The camera as at start: the front view of the library's canvas, zoom 1. */
+  resetCamera() {
+    this.controls.target.set(0, 0, 0);
+    this.camera.position.set(0, 0, 5);
+    this.camera.up.set(0, 1, 0);
+    this.camera.zoom = 1;
+    this.camera.lookAt(0, 0, 0);
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /**
+   * Centre the view on a box and zoom so that it fills about 80 % of the canvas (the view direction is kept).
+   * @param {THREE.Box3} box world units
+   */
+  frame(box) {
+    if (box.isEmpty()) return;
+    const cam = this.camera, centre = box.getCenter(new THREE.Vector3());
+    cam.updateMatrixWorld();
+    // the box's extent on the screen's axes, from its 8 corners
+    const right = new THREE.Vector3().setFromMatrixColumn(cam.matrixWorld, 0);
+    const up = new THREE.Vector3().setFromMatrixColumn(cam.matrixWorld, 1);
+    let wx = 0, wy = 0;
+    for (let k = 0; k < 8; k++) {
+      const c = new THREE.Vector3(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z).sub(centre);
+      wx = Math.max(wx, Math.abs(c.dot(right))); wy = Math.max(wy, Math.abs(c.dot(up)));
+    }
+    const { w, h } = this.size;
+    const zoom = 0.8 * Math.min(w / 2 / Math.max(wx, 1e-6), h / 2 / Math.max(wy, 1e-6)) / this.baseScale;
+    const eye = cam.position.clone().sub(this.controls.target);
+    this.controls.target.copy(centre);
+    cam.position.copy(centre).add(eye);
+    cam.zoom = Math.min(50, Math.max(0.02, zoom));
+    cam.updateProjectionMatrix();
+    this.controls.update();
+    this.requestRender();
   }
 }

@@ -39,7 +39,7 @@ const hooks = {
    * @param {number} part
    */
   partPage(part) {
-    const pos = rig.rest, px = [];
+    const pos = hooks.skinnedPositions(), px = [];
     for (let i = 0; i < rig.partAttr.length; i++) {
       if (Math.round(rig.partAttr[i]) === part) px.push(scene.worldToPixel(new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
     }
@@ -68,7 +68,44 @@ const hooks = {
   snapPreview: () => merge.preview(),
   /** @param {number} b */
   selectBone: (b) => app.selectBone(b),
+  selectedPart: () => rig.selectedPart,
+  /** the rotations shown (one [x, y, z, w] per bone) */
+  shownPose: () => rig.quats,
+  get time() { return app.time; },
+  get playing() { return app.playing; },
+  get zoom() { return scene.camera.zoom; },
+  /** the shown (posed) model's bounding box on the page, and the canvas's: {model: [x0, y0, x1, y1], canvas: [...]} */
+  framing() {
+    const box = rig.shownBox();
+    const r = scene.canvas.getBoundingClientRect();
+    if (!box) return { model: null, canvas: [r.left, r.top, r.right, r.bottom] };
+    const xs = [], ys = [];
+    for (let k = 0; k < 8; k++) {
+      const c = new THREE.Vector3(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z);
+      const [x, y] = page(scene.worldToPixel(c));
+      xs.push(x); ys.push(y);
+    }
+    return { model: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)], canvas: [r.left, r.top, r.right, r.bottom] };
+  },
+  /** the WebGL canvas's drawing buffer against its CSS size (device pixel ratio) */
+  pixels: () => ({ buffer: [scene.canvas.width, scene.canvas.height], css: [scene.canvas.clientWidth, scene.canvas.clientHeight],
+    dpr: window.devicePixelRatio }),
 };
+// pointer move -> the next frame drawn (the pose drag's frame time): the move's timestamp, the frame's end
+/** @type {number[]} */
+const moveToFrame = [];
+/** @type {number | null} */
+let pendingMove = null;
+const renderNow = scene.renderNow.bind(scene);
+scene.renderNow = () => {
+  renderNow();
+  if (pendingMove !== null) { moveToFrame.push(performance.now() - pendingMove); pendingMove = null; }
+};
+scene.canvas.addEventListener('pointermove', (e) => { if (pendingMove === null) pendingMove = e.timeStamp; }, { capture: true });
+Object.assign(hooks, {
+  /** pointer move -> frame drawn, ms, since the last call (emptied) */
+  takeMoveToFrame: () => moveToFrame.splice(0),
+});
 app.events.addEventListener('op', (e) => hooks.timings.push(/** @type {CustomEvent<OpTiming>} */ (e).detail));
 app.events.addEventListener('error', (e) => hooks.errors.push(/** @type {CustomEvent<string>} */ (e).detail));
 /** @type {any} */ (window).rigkit = hooks;

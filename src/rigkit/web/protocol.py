@@ -39,6 +39,10 @@ MAX_CANVAS = 8192
 MAX_COORD = 1e6
 #: most operations replayed from an uploaded session file
 MAX_SESSION_OPERATIONS = 1000
+#: latest key time accepted, in seconds
+MAX_TIME = 3600.0
+#: most frames one ``GET /api/animation`` answer samples
+MAX_FRAMES = 1200
 #: bytes accepted in an ordinary request body (default of ``create_app(max_body=...)``)
 MAX_BODY = 1 << 20
 #: bytes accepted for imports and session files (default of ``create_app(max_upload=...)``)
@@ -66,6 +70,8 @@ LIMITS = {
     "max_session_operations": MAX_SESSION_OPERATIONS,
     "max_sessions_per_client": MAX_SESSIONS_PER_CLIENT,
     "min_idle": MIN_IDLE,
+    "max_time": MAX_TIME,
+    "max_frames": MAX_FRAMES,
 }
 
 # --------------------------------------------------------------- sessions
@@ -124,7 +130,13 @@ ENDPOINTS = (
     Endpoint("model", "GET", "/api/model", "", "the state (below); with ?posed=1 also posed_position"),
     Endpoint("status", "GET", "/api/status", "", '{"busy": str, "rev": int, "sessions": int}: the operation running, if any'),
     Endpoint("op", "POST", "/api/op", "an operation (JSON, below)", "the new state"),
-    Endpoint("export", "GET", "/api/export.glb", "", "the rigged model as binary glTF (model/gltf-binary, a download)"),
+    Endpoint("export", "GET", "/api/export.glb", "",
+             "the rigged model as binary glTF (model/gltf-binary, a download): in its rest pose with the keyframes' "
+             "animation; ?posed=1 in the current pose, ?animation=0 without the animation"),
+    Endpoint("export_obj", "GET", "/api/export.obj", "", "the mesh in its current pose as OBJ text (a download)"),
+    Endpoint("animation", "GET", "/api/animation?fps=30", "",
+             '{"keys": [s], "fps": f, "frames": n, "bones": b, "poses": base64 Float32Array (n, b, 4)}: '
+             "the pose at frame i / fps, i < n, from 0 to the last key (never recorded)"),
     Endpoint("session_get", "GET", "/api/session.json", "",
              "the session file: canvas and operation log (application/json, a download)"),
     Endpoint("session_post", "POST", "/api/session.json", "a session file (JSON text, UTF-8)",
@@ -182,6 +194,8 @@ FIELD_KINDS = {
     "fraction": "number strictly between 0 and 1 (default 0.5)",
     "quaternions": "one [x, y, z, w] quaternion per bone of the model (non-zero; normalised)",
     "snap": '{"joint": j, "target_joint": k}: model joint indices, j of part, k of target',
+    "time": f"number of seconds, 0..{MAX_TIME:g}",
+    "flag": "true or false",
 }
 
 #: the operations of ``POST /api/op`` (``{"op": name, ...fields}``) and their fields
@@ -194,6 +208,11 @@ OPERATIONS = {
     "split_bone": (Field("bone", "bone"), Field("t", "fraction", False)),
     "move_joint": (Field("joint", "joint"), Field("position", "vec3")),
     "pose": (Field("rotations", "quaternions"),),
+    "delete_part": (Field("part", "part"),),
+    "duplicate_part": (Field("part", "part"), Field("offset", "vec3", False), Field("view", "view", False)),
+    "mirror_part": (Field("part", "part"), Field("view", "view", False), Field("copy", "flag", False)),
+    "key": (Field("time", "time"),),
+    "unkey": (Field("time", "time"),),
     "undo": (),
     "redo": (),
     "clear": (),
@@ -387,6 +406,15 @@ def _check(field: Field, x, counts: dict):
         return quaternions(x, counts["bones"])
     if kind == "snap":
         return _snap(x, counts["joints"])
+    if kind == "time":
+        t = number(x, field.name)
+        if not 0.0 <= t <= MAX_TIME:
+            raise RequestError(f"{field.name} must be 0..{MAX_TIME:g} seconds", field.name)
+        return t
+    if kind == "flag":
+        if not isinstance(x, bool):
+            raise RequestError(f"{field.name} must be true or false", field.name)
+        return x
     raise AssertionError(f"unknown field kind {kind}")
 
 
@@ -515,6 +543,7 @@ STATE_FIELDS = {
     "skin": "object or null: 4 influences per vertex",
     "parts": "list of objects: one per part",
     "pose": "list of [x, y, z, w] per bone, or null",
+    "keys": "list of the keyframes' times in seconds, sorted",
     "posed_position": "base64 Float32Array (n, 3): LBS-posed positions (only with ?posed=1)",
 }
 #: the fields of ``state.mesh``
@@ -596,6 +625,7 @@ def encode_state(model, rev: int, op_ms: float = 0.0, posed: bool = False) -> di
         "skin": None,
         "parts": [],
         "pose": None,
+        "keys": [float(t) for t in m.keys],
     }
     if not parts:
         return out

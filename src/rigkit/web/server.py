@@ -43,6 +43,7 @@ import asyncio
 import contextlib
 import json
 import logging
+import math
 import secrets
 import threading
 import time
@@ -297,6 +298,18 @@ def foreign(scope, allowed_hosts: frozenset) -> tuple[int, str] | None:
 POST_TYPES = frozenset({"application/json", "application/octet-stream", "model/gltf-binary"})
 
 
+def flag(request: Request, name: str, default: bool) -> bool:
+    """A boolean query parameter (``1``/``true``/``0``/``false``), or ``default`` when absent; 400 otherwise."""
+    raw = request.query_params.get(name)
+    if raw is None:
+        return default
+    if raw.lower() in ("1", "true"):
+        return True
+    if raw.lower() in ("0", "false"):
+        return False
+    raise InputError(f"{name} must be 1 or 0", name)
+
+
 def json_answer(content, status_code: int = 200) -> Response:
     """A JSON answer with non-ASCII escaped (lone surrogates from a request cannot break it)."""
     body = json.dumps(content, ensure_ascii=True, allow_nan=False, separators=(",", ":")).encode("ascii")
@@ -435,10 +448,27 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
         st = s.studio
         return json_answer({"busy": st.busy, "rev": st.rev, "sessions": len(store)})
 
-    async def export(_request: Request, s: Session):
-        data = await run_in_threadpool(s.studio.glb)
+    async def export(request: Request, s: Session):
+        posed = flag(request, "posed", False)
+        data = await run_in_threadpool(s.studio.glb, posed, flag(request, "animation", True))
+        name = "rigkit-model-posed.glb" if posed else "rigkit-model.glb"
         return Response(data, media_type="model/gltf-binary",
-                        headers={"Content-Disposition": 'attachment; filename="rigkit-model.glb"'})
+                        headers={"Content-Disposition": f'attachment; filename="{name}"'})
+
+    async def export_obj(_request: Request, s: Session):
+        text = await run_in_threadpool(s.studio.obj)
+        return Response(text, media_type="text/plain; charset=utf-8",
+                        headers={"Content-Disposition": 'attachment; filename="rigkit-model-posed.obj"'})
+
+    async def animation(request: Request, s: Session):
+        raw = request.query_params.get("fps", "30")
+        try:
+            fps = float(raw)
+        except ValueError:
+            fps = math.nan
+        if not 1.0 <= fps <= 120.0:  # NaN fails too
+            raise InputError("fps must be a number of frames per second in 1..120", "fps")
+        return json_answer(await run_in_threadpool(s.studio.animation, fps))
 
     async def session_get(_request: Request, s: Session):
         text = await run_in_threadpool(s.studio.session_json)
@@ -493,6 +523,7 @@ def create_app(*, idle_timeout: float = IDLE_TIMEOUT, max_body: int = MAX_BODY, 
             t.cancel()
 
     handlers = {"index": index, "health": health, "model": model, "status": status, "op": op, "export": export,
+                "export_obj": export_obj, "animation": animation,
                 "session_get": session_get, "session_post": session_post, "import": import_}
     routes, seen = [], set()
     for e in ENDPOINTS:  # the protocol's table is the one list of routes

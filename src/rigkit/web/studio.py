@@ -13,6 +13,7 @@ Uploaded files are read from memory: nothing is written to disk.
 from __future__ import annotations
 
 import io
+import math
 import threading
 import time
 
@@ -25,7 +26,16 @@ from rigkit.io.meshes import read_mesh
 from rigkit.io.tgf import read_tgf
 from rigkit.sketch.model import RiggedModel
 from rigkit.sketch.session import dumps_session, loads_session, replay
-from rigkit.web.protocol import MAX_COORD, MAX_SESSION_OPERATIONS, PageView, RequestError, encode_state, parse_op
+from rigkit.web.protocol import (
+    MAX_COORD,
+    MAX_FRAMES,
+    MAX_SESSION_OPERATIONS,
+    PageView,
+    RequestError,
+    b64,
+    encode_state,
+    parse_op,
+)
 
 
 def _named(data, name: str):
@@ -72,7 +82,8 @@ class Studio:
             handler = {"add_part": self._add_part, "cut": self._cut, "merge": self._merge,
                        "collapse_bone": self._collapse_bone, "split_bone": self._split_bone,
                        "move_joint": self._move_joint, "pose": self._pose, "undo": self._undo, "redo": self._redo,
-                       "clear": self._clear}[op]  # one per protocol.OPERATIONS entry, its fields as arguments
+                       "clear": self._clear, "delete_part": self._delete_part, "duplicate_part": self._duplicate_part,
+                       "mirror_part": self._mirror_part, "key": self._key, "unkey": self._unkey}[op]  # one per protocol.OPERATIONS entry, its fields as arguments
             try:
                 handler(**values)
             finally:
@@ -145,13 +156,55 @@ class Studio:
     def _clear(self):
         self.model.clear()  # undoable; nothing to do on an empty model
 
+    def _delete_part(self, part):
+        self.model.delete_part(part)
+
+    def _duplicate_part(self, part, offset, view):
+        kw = {}
+        if offset is not None:
+            pv = PageView(view, self.model.canvas)
+            kw["offset"] = pv.offset_to_library(offset)
+            kw["view"] = pv.library_view
+        self.model.duplicate_part(part, **kw)
+
+    def _mirror_part(self, part, view, copy):
+        pv = PageView(view, self.model.canvas)
+        self.model.mirror_part(part, view=pv.library_view, copy=True if copy is None else copy)
+
+    def _key(self, time):
+        self.model.key(time)
+
+    def _unkey(self, time):
+        self.model.unkey(time)
+
+    @property
+    def keys(self) -> list:
+        return [float(t) for t in self.model.keys]
+
     # ............................................................... files
-    def glb(self) -> bytes:
-        """The model as GLB bytes (:meth:`RiggedModel.to_glb`)."""
+    def glb(self, posed: bool = False, animation: bool = True) -> bytes:
+        """The model as GLB bytes (:meth:`RiggedModel.to_glb`): rest or current pose, with or without the animation."""
         with self.lock:
             if not self.n_parts:
                 raise RequestError("the model is empty: draw a part first", "export")
-            return self.model.to_glb()
+            return self.model.to_glb(posed=posed, animation=animation)
+
+    def obj(self) -> str:
+        """The mesh in its current pose as OBJ text (:meth:`RiggedModel.to_obj`)."""
+        with self.lock:
+            if not self.n_parts:
+                raise RequestError("the model is empty: draw a part first", "export")
+            return self.model.to_obj(posed=True)  # no path: the OBJ text
+
+    def animation(self, fps: float) -> dict:
+        """The keyframed animation sampled at ``fps`` from 0 to the last key (:meth:`RiggedModel.pose_at`); reads only."""
+        with self.lock:
+            keys = self.keys
+            if not keys or not self.n_bones:
+                return {"keys": keys, "fps": fps, "frames": 0, "bones": self.n_bones, "poses": ""}
+            n = min(MAX_FRAMES, int(math.floor(keys[-1] * fps + 1e-9)) + 1)
+            Q = np.stack([self.model.pose_at(i / fps) for i in range(n)])  # per frame: a (bones, 4) slerp
+            return {"keys": keys, "fps": fps, "frames": n, "bones": self.n_bones, "poses": b64(Q, "<f4")}
 
     def session_json(self) -> str:
         """The session file (canvas and operation log) as JSON text."""

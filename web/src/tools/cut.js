@@ -7,12 +7,16 @@ export function cutTool() {
   return {
     name: 'cut',
     key: 'c',
-    hint: 'Cut: drag a line across a part. Right-drag orbits, wheel zooms.',
+    hint: 'Cut: drag a line across a part; only what it crosses is cut. Right-drag orbits, wheel zooms.',
+    queues: true,
     down(app, px) {
       app.overlay.start(px, 'line');
     },
     move(app, e) {
       if (app.overlay.points) app.overlay.extend(app.coalescedPx(e));
+    },
+    cancel(app) {
+      app.overlay.cancel();
     },
     async up(app) {
       const pts = app.overlay.finish();

@@ -7,12 +7,16 @@ export function drawTool() {
   return {
     name: 'draw',
     key: 'd',
-    hint: 'Draw: drag to draw a closed outline; release to add a part. Right-drag orbits, wheel zooms.',
+    hint: 'Draw: drag to draw a closed outline; release to add a part. Right-drag (two fingers) orbits, wheel (pinch) zooms.',
+    queues: true,
     down(app, px) {
       app.overlay.start(px, 'outline');
     },
     move(app, e) {
       if (app.overlay.points) app.overlay.extend(app.coalescedPx(e));
+    },
+    cancel(app) {
+      app.overlay.cancel();
     },
     async up(app) {
       const pts = app.overlay.finish();

@@ -20,8 +20,14 @@ export function editTool() {
     move(app, e) {
       if (!drag) return;
       const rig = app.rig, px = app.pointerPx(e);
-      rig.jointPreview = { joint: drag.joint, pos: app.scene.pixelToWorld(px[0], px[1], rig.C[drag.joint]) };
+      const shown = rig.posedJoints()[drag.joint]; // the joint is dragged where it is shown (posed)
+      rig.jointPreview = { joint: drag.joint, pos: app.scene.pixelToWorld(px[0], px[1], shown) };
       drag.moved = true;
+      app.scene.requestRender();
+    },
+    cancel(app) {
+      drag = null;
+      app.rig.jointPreview = null;
       app.scene.requestRender();
     },
     async up(app) {
@@ -29,7 +35,10 @@ export function editTool() {
       const { joint, moved } = drag, rig = app.rig, pos = rig.jointPreview?.pos;
       drag = null;
       rig.jointPreview = null;
-      if (moved && pos) await app.runOp({ op: 'move_joint', joint, position: [pos.x, pos.y, pos.z] }, 'Moving joint', performance.now());
+      if (moved && pos) { // the shown (posed) position back in the rest pose, where the library moves joints
+        const rest = pos.clone().applyMatrix4(rig.jointSkin(joint).invert());
+        await app.runOp({ op: 'move_joint', joint, position: [rest.x, rest.y, rest.z] }, 'Moving joint', performance.now());
+      }
       app.scene.requestRender();
     },
   };

@@ -10,7 +10,6 @@ export function poseTool() {
     name: 'pose',
     key: 'p',
     hint: 'Pose: drag a joint to rotate its bone. Right-drag orbits, wheel zooms.',
-    showsPose: true,
     down(app, px) {
       const rig = app.rig;
       const j = rig.nearestJoint(px);
@@ -38,6 +37,15 @@ export function poseTool() {
       quats[b] = [local.x, local.y, local.z, local.w];
       mesh.updateMatrixWorld(true);
       app.scene.requestRender();
+    },
+    cancel(app) {
+      if (!drag) return;
+      drag = null;
+      const st = app.rig.state; // back to the server's pose
+      if (st?.pose && app.rig.quats && st.pose.length === app.rig.quats.length) {
+        app.rig.quats = st.pose.map((q) => q.slice());
+        app.rig.applyPose();
+      }
     },
     async up(app) {
       if (!drag) return;

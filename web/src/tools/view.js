@@ -1,6 +1,5 @@
 // @ts-check
-// View: the left button orbits, the wheel zooms, the right button pans (three.js OrbitControls); the model is
-// shown posed.
+// View: the left button (one finger) orbits, the wheel zooms, the right button pans (three.js OrbitControls).
 
 /** @returns {import('../app.js').Tool} */
 export function viewTool() {
@@ -9,9 +8,9 @@ export function viewTool() {
     key: 'v',
     hint: 'View: left-drag orbits, wheel zooms, right-drag pans.',
     leftOrbits: true,
-    showsPose: true,
     down() {},
     move() {},
     up() {},
+    cancel() {},
   };
 }
