@@ -180,6 +180,46 @@ def quat_conj(Q) -> np.ndarray:
     """
     return np.asarray(Q, dtype=np.float64) * np.array([-1.0, -1.0, -1.0, 1.0])
 
+def quat_reflect(Q, normal) -> np.ndarray:
+    """Rotations conjugated by the reflection ``M = I - 2 n n^T``: ``M R M`` is the rotation ``(-M v, w)``.
+
+    Examples
+    --------
+    A quarter turn about ``z`` mirrored in the plane ``x = 0`` turns the other way:
+
+    >>> s = np.sqrt(0.5)
+    >>> (np.round(quat_reflect(np.array([[0, 0, s, s]]), [1.0, 0, 0]), 6) + 0.0).tolist()
+    [[0.0, 0.0, -0.707107, 0.707107]]
+    """
+    n = np.asarray(normal, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    M = np.eye(3) - 2.0 * np.outer(n, n)
+    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 4)
+    return np.column_stack([-(Q[:, :3] @ M.T), Q[:, 3]])
+
+
+def quat_slerp(q0, q1, t: float) -> np.ndarray:
+    """Per-row spherical linear interpolation of unit quaternions (the shorter arc), ``t`` in [0, 1].
+
+    Examples
+    --------
+    >>> s = np.sqrt(0.5)
+    >>> np.round(quat_slerp(np.array([[0, 0, 0, 1.0]]), np.array([[0, 0, 1.0, 0]]), 0.5), 6).tolist()
+    [[0.0, 0.0, 0.707107, 0.707107]]
+    """
+    q0 = np.asarray(q0, dtype=np.float64)
+    q1 = np.asarray(q1, dtype=np.float64).copy()
+    d = np.einsum("ij,ij->i", q0, q1)
+    q1[d < 0] *= -1.0
+    d = np.abs(d)
+    theta = np.arccos(np.clip(d, -1.0, 1.0))
+    sin = np.sin(theta)
+    small = sin < 1e-9
+    a = np.where(small, 1.0 - t, np.sin((1.0 - t) * theta) / np.where(small, 1.0, sin))
+    b = np.where(small, t, np.sin(t * theta) / np.where(small, 1.0, sin))
+    out = a[:, None] * q0 + b[:, None] * q1
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
 
 def axis_angle_quat(axis, angle) -> np.ndarray:
     """Quaternion rotating by ``angle`` radians about ``axis`` (right-handed).

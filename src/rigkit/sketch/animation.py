@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from rigkit.core.errors import InputError
+from rigkit.core.transforms import quat_reflect, quat_slerp
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 
@@ -42,49 +43,10 @@ def carry(Q, src, flip=None, normal=None) -> np.ndarray:
     ok = (src >= 0) & (src < len(Q))
     out[ok] = Q[src[ok]]
     if flip is not None and np.any(flip):
-        out[flip] = mirror_quats(out[flip], normal)
+        out[flip] = quat_reflect(out[flip], normal)
     return out
 
 
-def mirror_quats(Q, normal) -> np.ndarray:
-    """Rotations conjugated by the reflection ``M = I - 2 n n^T``: ``M R M`` is the rotation ``(-M v, w)``.
-
-    Examples
-    --------
-    A quarter turn about ``z`` mirrored in the plane ``x = 0`` turns the other way:
-
-    >>> s = np.sqrt(0.5)
-    >>> (np.round(mirror_quats(np.array([[0, 0, s, s]]), [1.0, 0, 0]), 6) + 0.0).tolist()
-    [[0.0, 0.0, -0.707107, 0.707107]]
-    """
-    n = np.asarray(normal, dtype=np.float64)
-    n = n / np.linalg.norm(n)
-    M = np.eye(3) - 2.0 * np.outer(n, n)
-    Q = np.asarray(Q, dtype=np.float64).reshape(-1, 4)
-    return np.column_stack([-(Q[:, :3] @ M.T), Q[:, 3]])
-
-
-def slerp(q0, q1, t: float) -> np.ndarray:
-    """Per-row spherical linear interpolation of unit quaternions (the shorter arc), ``t`` in [0, 1].
-
-    Examples
-    --------
-    >>> s = np.sqrt(0.5)
-    >>> np.round(slerp(np.array([[0, 0, 0, 1.0]]), np.array([[0, 0, 1.0, 0]]), 0.5), 6).tolist()
-    [[0.0, 0.0, 0.707107, 0.707107]]
-    """
-    q0 = np.asarray(q0, dtype=np.float64)
-    q1 = np.asarray(q1, dtype=np.float64).copy()
-    d = np.einsum("ij,ij->i", q0, q1)
-    q1[d < 0] *= -1.0
-    d = np.abs(d)
-    theta = np.arccos(np.clip(d, -1.0, 1.0))
-    sin = np.sin(theta)
-    small = sin < 1e-9
-    a = np.where(small, 1.0 - t, np.sin((1.0 - t) * theta) / np.where(small, 1.0, sin))
-    b = np.where(small, t, np.sin(t * theta) / np.where(small, 1.0, sin))
-    out = a[:, None] * q0 + b[:, None] * q1
-    return out / np.linalg.norm(out, axis=1, keepdims=True)
 
 
 def check_time(time, source="key") -> float:
@@ -124,7 +86,7 @@ def pose_at(keys, t: float, default) -> np.ndarray:
         return np.array(keys[-1][1])
     i = int(np.searchsorted(times, t, side="right")) - 1
     (t0, q0), (t1, q1) = keys[i], keys[i + 1]
-    return slerp(q0, q1, (t - t0) / (t1 - t0))
+    return quat_slerp(q0, q1, (t - t0) / (t1 - t0))
 
 
 def hemisphere_continuous(Qs) -> np.ndarray:
