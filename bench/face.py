@@ -27,7 +27,15 @@ residual per iteration and, in the same run, the speed baseline: the same
 per-face solve as a Python loop over triangles (timed on 1000 triangles,
 extrapolated) and one factorisation per blendshape.
 
-Run: ``.venv/bin/python bench/face.py [--seed N] [--no-old]``.
+First, the issue-15 held-out actors (:func:`rigkit.datasets.face.make_varied_actor`,
+seeds 2-4; defaults were chosen on seeds 1 and 5): blind mixes, a capture
+session with guesses, a session whose expressions were performed in full
+(0.9-1), and blind mixes at 0.5 mm noise; per rig the shape error (as is and
+after the best per-shape scale) and the held-back scan fit as ratios to the
+naive copy, the weights' error against the true ones, and for the sessions
+the rig whose scale the guesses fix (``guess_scale = 1``).
+
+Run: ``.venv/bin/python bench/face.py [--seed N] [--no-old] [--varied-seeds 2,3,4] [--only-varied]``.
 """
 
 from __future__ import annotations
@@ -70,14 +78,24 @@ def shape_errors(D, true, obs):
     return float(np.mean(e)), float(np.mean(es))
 
 
-def evaluate_varied(model, seed, setup, noise, params):
+def weight_errors(W, true):
+    """RMS weight error over the entries active in either, as is and after the best per-shape scale; spurious per scan."""
+    act = (W > 0) | (true > 0)
+    num, den = np.sum(W * true, axis=0), np.sum(W * W, axis=0)
+    c = np.where(den > 0, num / np.where(den > 0, den, 1.0), 1.0)
+    return (float(np.sqrt(np.mean((W - true)[act] ** 2))), float(np.sqrt(np.mean((c * W - true)[act] ** 2))),
+            float(np.sum((W > 0.05) & (true == 0)) / len(W)))
+
+
+def evaluate_varied(model, seed, setup, noise, params, weight_range=None, anchored=False):
     """One of the issue's held-out set-ups: table rows of shape error (as is, best-scaled) and held-back fit."""
-    a = make_varied_actor(model, seed=seed, setup=setup, noise=noise)
+    a = make_varied_actor(model, seed=seed, setup=setup, noise=noise, weight_range=weight_range)
     g, obs = a.generic, a.observed
     guesses = None if a.requested is None else np.where(a.requested > 0, 1.0, np.nan)
     res, t = timed(g, a.neutral, a.scans, params, rigid=a.rigid, weights_init=guesses)
-    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0), rigid=a.rigid,
-                            weights_init=np.where(a.weights > 0, a.weights, np.nan))
+    # the oracle is given the true weights and only them (no extra shapes), and their scale
+    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0, extra_gain=1.0, guess_scale=1.0),
+                            rigid=a.rigid, weights_init=np.where(a.weights > 0, a.weights, np.nan))
 
     def held(D):
         return float(np.sqrt(np.mean(fit_scans(a.neutral, D, a.holdout_scans, a.rigid, params)[3] ** 2)))
@@ -85,29 +103,43 @@ def evaluate_varied(model, seed, setup, noise, params):
     naive = naive_copy(g, a.neutral)
     e0, s0 = shape_errors(naive, a.true_deltas, obs)
     h0 = held(naive)
-    rows = [("naive copy", naive), ("deformation transfer", res.prior_deltas), ("refined (rigkit face)", res.rig.deltas),
-            ("oracle: refined with the true weights", oracle.rig.deltas), ("true shapes", a.true_deltas)]
+    rows = [("naive copy", naive), ("deformation transfer", res.prior_deltas), ("refined (rigkit face)", res.rig.deltas)]
+    if setup == "blind" and noise < 0.02:  # the weight QP's L1 per unit of offset (scale-free selection)
+        scan = build_face_rig(g, a.neutral, a.scans, params.replace(l1_scale="scan", sparseness=0.05), rigid=a.rigid)
+        rows.append(("refined, L1 per unit of offset (l1_scale scan, sparseness 0.05)", scan.rig.deltas))
+        extra_w = weight_errors(scan.weights, a.weights)
+    if anchored:  # the same session, its guesses taken as the full expressions (guess_scale 1)
+        anc = build_face_rig(g, a.neutral, a.scans, params.replace(guess_scale=1.0), rigid=a.rigid,
+                             weights_init=guesses)
+        rows.append(("refined, guesses fix the scale (guess_scale 1)", anc.rig.deltas))
+    rows += [("oracle: refined with the true weights", oracle.rig.deltas), ("true shapes", a.true_deltas)]
     out = {}
     for name, D in rows:
         e, es = shape_errors(D, a.true_deltas, obs)
         out[name] = (e / e0, es / s0, held(D) / h0)
     ref = res.refinement_dict()
+    ref["weight_errors"] = weight_errors(res.weights, a.weights)
+    if setup == "blind" and noise < 0.02:
+        ref["weight_errors_scan_l1"] = extra_w
     return out, t, res, ref, int(obs.sum())
 
 
 def print_varied(model, seeds, params):
     """The issue's three set-ups on held-out actors, one table per set-up, every seed a column group."""
-    setups = [("blind: random mixes of 2-5 shapes at 0.3-1, no guesses, noise 0.1 mm", "blind", 0.01),
+    setups = [("blind: random mixes of 2-5 shapes at 0.3-1, no guesses, noise 0.1 mm", "blind", 0.01, None),
               ("capture session: 1-2 requested shapes at 0.6-1, guesses = requested at 1, noise 0.1 mm",
-               "session", 0.01),
-              ("blind mixes, noise 0.5 mm", "blind", 0.05)]
+               "session", 0.01, None),
+              ("capture session, full expressions: requested shapes at 0.9-1, guesses = requested at 1, noise 0.1 mm",
+               "session", 0.01, (0.9, 1.0)),
+              ("blind mixes, noise 0.5 mm", "blind", 0.05, None)]
     worst = {}
-    for title, setup, noise in setups:
+    for title, setup, noise, wr in setups:
         print(f"\n### {title}\n")
         print("ratios to the naive copy: shape error (all vertices, mean over the shapes some training scan uses) | "
               "the same after the best per-shape scale | held-back scan fit (12 scans, weights and alignment fitted "
               "blind against each rig)\n")
-        results = {sd: evaluate_varied(model, sd, setup, noise, params) for sd in seeds}
+        results = {sd: evaluate_varied(model, sd, setup, noise, params, wr, anchored=setup == "session")
+                   for sd in seeds}
         print("| rig | " + " | ".join(f"seed {sd}: shape / scaled / held-back" for sd in seeds) + " |")
         print("|---|" + "---|" * len(seeds))
         for name in results[seeds[0]][0]:
@@ -116,10 +148,16 @@ def print_varied(model, seeds, params):
         for sd in seeds:
             out, t, res, ref, nobs = results[sd]
             r = out["refined (rigkit face)"]
-            worst[(setup, noise, sd)] = r
+            tr = out["deformation transfer"]
+            worst[(setup, wr, noise, sd)] = (r[0], r[2], r[0] / tr[0], r[2] / tr[2])
+            we = ref["weight_errors"]
             print(f"\nseed {sd}: {t:.1f} s; {nobs} shapes in some training scan; beta {ref['beta']}; refined "
                   f"{len(ref['refined'])} shapes ({len(ref['untested'])} untested by the folds); cross-validated "
-                  f"held-out fit {ref['heldout_fit_vs_transfer']:.3f}x transfer; rounds kept {ref['kept_round']}")
+                  f"held-out fit {ref['heldout_fit_vs_transfer']:.3f}x transfer; rounds kept {ref['kept_round']}; "
+                  f"weights vs truth: RMS {we[0]:.3f} (best per-shape scale {we[1]:.3f}), spurious (> 0.05) "
+                  f"{we[2]:.1f} per scan" + ("" if "weight_errors_scan_l1" not in ref else
+                                             "; with l1_scale scan: RMS {:.3f} ({:.3f}), spurious {:.1f}".format(
+                                                 *ref["weight_errors_scan_l1"])))
     return worst
 
 
@@ -137,7 +175,7 @@ def evaluate(a, title, params):
     res_n, t_n = timed(g, a.neutral, a.scans, params, rigid=a.rigid)
     res_g, t_g = timed(g, a.neutral, a.scans, params, rigid=a.rigid, weights_init=guesses)
     # the oracle is held at the true weights (and their support) in every iteration
-    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0),
+    oracle = build_face_rig(g, a.neutral, a.scans, params.replace(closeness=100.0, extra_gain=1.0),
                             rigid=a.rigid, weights_init=np.where(a.weights > 0, a.weights, np.nan))
 
     def holdout(deltas):
@@ -191,8 +229,9 @@ def main():
     print("## held-out actors (identity from every ICT identity mode; per-shape scale 0.76-1.35, spatially varying "
           "gain, offsets off each shape's direction; 24 training + 12 held-back scans with head motion)")
     worst = print_varied(model, seeds, params)
-    over = {k: v for k, v in worst.items() if max(v[0], v[2]) > 1.0}
-    print(f"\n- never above 1.0x naive (shape error and held-back fit): {'met' if not over else 'NOT met: ' + str(over)}")
+    over = {k: v for k, v in worst.items() if max(v) > 1.0}
+    print(f"\n- never above 1.0x naive or transfer (shape error and held-back fit): "
+          f"{'met' if not over else 'NOT met: ' + str(over)}")
     if args.only_varied:
         return
     a = make_synthetic_actor(model, seed=args.seed, n_scans=24, n_holdout=8)

@@ -18,6 +18,7 @@ from rigkit.io.settings import load_params
     ("sparseness", -1.0), ("closeness", -1.0), ("closeness_final", -1.0), ("tolerance", -1e-3),
     ("rigid_threshold", -0.1), ("split_width", -0.1), ("chunk", 0), ("weight_solver", "cvxopt"),
     ("iterations", 2.5), ("refit_weights", 1),
+    ("beta_requested", 0.0), ("extra_gain", 0.0), ("extra_size", -0.1), ("guess_scale", 1.5), ("l1_scale", "unit"),
 ])
 def test_out_of_range_values_raise_a_param_error_naming_the_parameter(key, value):
     with pytest.raises(ParamError) as err:

@@ -153,7 +153,7 @@ def test_true_weights_and_no_noise_reach_the_true_shapes_where_observed(toy):
     a = _toy_actor(toy, 12, 0.0)
     obs = a.observed
     guesses = np.where(a.weights > 0, a.weights, np.nan)
-    p = FaceParams(closeness=1e6, beta_min=1e-9, beta_max=1e-3, n_betas=3, beta_untested=1e-9)
+    p = FaceParams(closeness=1e6, beta_min=1e-9, beta_max=1e-3, n_betas=3, beta_untested=1e-9, beta_requested=1e-9)
     res = build_face_rig(a.generic, a.neutral, a.scans, p, rigid=a.rigid, weights_init=guesses)
     assert obs.sum() >= 5
     assert rel(res.rig.deltas[obs], a.true_deltas[obs]) < 0.01
@@ -200,7 +200,7 @@ def test_realistic_session_refined_error_well_under_naive(ict_session):
     refined = blendshape_error(res.rig.deltas, a.true_deltas)
     # (transfer alone is about as far from the truth as the naive copy here: ICT's identities change the
     # expressions by a few per cent, the actor-specific changes by 30 %)
-    # (each expression is performed once here, so no fold can test a shape: all are refined at beta_untested)
+    # (each expression is performed once here, so no fold can test a shape: all are refined at beta_requested)
     assert refined < 0.7 * naive and refined < 0.7 * transfer
     r = res.residuals
     assert r[-1] < 0.5 * r[0]
@@ -209,3 +209,47 @@ def test_realistic_session_refined_error_well_under_naive(ict_session):
         return np.sqrt(np.mean(fit_scans(a.neutral, D, a.holdout_scans, a.rigid, res.params)[3] ** 2))
 
     assert held(res.rig.deltas) < 0.7 * held(res.prior_deltas)
+
+
+def test_an_unrequested_co_activation_is_not_written_into_the_requested_shape(toy):
+    # a capture session: each shape requested once (no fold can test any), and while puckering the actor also
+    # opens the jaw a little (not requested). The jaw motion must not end up in the pucker shape (session seed 3
+    # of bench/face.py: jawRight grew 1.5x with an unrequested jawOpen, 1.01x transfer's shape error).
+    a = make_varied_actor(toy, seed=21, setup="session", noise=0.0, n_scans=6, n_holdout=0, extra=0.0)
+    g = a.generic
+    k = g.n_shapes
+    W = np.eye(k) * 0.8
+    jaw, pucker = g.index("jawOpen"), g.index("pucker")
+    W[pucker, jaw] = 0.35
+    rng = np.random.default_rng(3)
+    scans = a.neutral + np.tensordot(W, a.true_deltas, axes=(1, 0)) + rng.normal(scale=0.002, size=(k, g.n_vertices, 3))
+    guesses = np.where(np.eye(k) > 0, 1.0, np.nan)  # the session asked for one shape per scan
+    err = {}
+    for gain in (1.0, FaceParams().extra_gain):  # 1: unrequested shapes never enter (the previous behaviour)
+        res = build_face_rig(g, a.neutral, scans, FaceParams(extra_gain=gain), rigid=a.rigid, weights_init=guesses)
+        err[gain] = rel(res.rig.deltas[pucker], a.true_deltas[pucker])
+        assert res.weights[pucker, jaw] > 0 or gain == 1.0
+    transfer = rel(res.prior_deltas[pucker], a.true_deltas[pucker])
+    assert err[1.0] > 2 * transfer  # the jaw motion written into the pucker: far worse than transfer
+    assert err[FaceParams().extra_gain] < 0.3 * err[1.0] and err[FaceParams().extra_gain] < 1.2 * transfer
+
+
+def test_guesses_of_full_expressions_fix_the_shape_scale(toy):
+    # the actor performs every requested expression in full (weight 1) and its shapes are 0.76-1.35 x the
+    # transferred ones: scans alone cannot tell that scale from the weights, the session's guesses (1) can
+    a = make_varied_actor(toy, seed=22, setup="session", noise=0.001, n_scans=6, n_holdout=0, extra=0.0,
+                          weight_range=(1.0, 1.0))
+    guesses = np.where(a.requested > 0, 1.0, np.nan)
+    obs = np.nonzero(a.observed)[0]
+
+    def scale_error(p):
+        res = build_face_rig(a.generic, a.neutral, a.scans, p, rigid=a.rigid, weights_init=guesses)
+        B, T = res.rig.deltas[obs], a.true_deltas[obs]
+        c = np.einsum("knc,knc->k", B, T) / np.einsum("knc,knc->k", T, T)  # each shape's scale against the truth
+        return np.abs(np.log(c)).mean(), res
+
+    free, _ = scale_error(FaceParams())
+    anchored, res = scale_error(FaceParams(guess_scale=1.0))
+    assert free > 0.05 and anchored < 0.5 * free
+    assert np.allclose(res.weights[res.weights > 0], 1.0, atol=0.1)  # the weights are back on the guesses
+    assert set(res.refinement_dict()["guess_scale"]) <= {a.generic.names[i] for i in obs}

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from rigkit.core.errors import InputError
-from rigkit.face.weights import fit_weights
+from rigkit.face.weights import add_extras, fit_weights, scan_sparseness
 
 
 @pytest.fixture(scope="module")
@@ -72,3 +72,26 @@ def test_refit_removes_the_l1_shrinkage_and_support_holds_zeros(shapes):
     Ws = fit_weights(shapes, Ys, support=support)
     assert (Ws[:, ~support[0]] == 0).all()
     assert np.allclose(Ws[:, support[0]], fit_weights(shapes[support[0]], Ys), atol=1e-6)
+
+
+def test_extras_enter_only_when_large_and_do_not_depend_on_scale_or_units(shapes):
+    rng = np.random.default_rng(4)
+    k = len(shapes)
+    W = np.zeros((3, k))
+    W[:, 2] = 0.8  # every scan was asked for shape 2
+    W[0, 9] = 0.6  # scan 0 also shows much of shape 9, scan 1 a trace of it
+    W[1, 9] = 0.03
+    Y = np.tensordot(W, shapes, axes=(1, 0)) + 0.002 * rng.normal(size=(3, *shapes.shape[1:]))
+    support = np.zeros((3, k), bool)
+    support[:, 2] = True
+    out = add_extras(shapes, Y, support)
+    assert out[0, 9] and out[0].sum() <= 3 and out[1].sum() == 1 and out[2].sum() == 1
+    scaled = shapes * rng.uniform(0.5, 2.0, size=(k, 1, 1))  # w B = (w g)(B / g): the same scans
+    assert np.array_equal(add_extras(scaled, Y, support), out)
+    assert np.array_equal(add_extras(100 * shapes, 100 * Y, support), out)
+    # L1 per unit of offset: a rescaled shape fits with the rescaled weight and is selected the same way
+    g = np.ones(k)
+    g[9] = 2.0
+    W1 = fit_weights(shapes, Y, scan_sparseness(shapes, Y, 0.05), refit=True)
+    W2 = fit_weights(shapes * g[:, None, None], Y, scan_sparseness(shapes * g[:, None, None], Y, 0.05), refit=True)
+    assert np.allclose(W1, W2 * g, atol=1e-3) and np.array_equal(W1 > 0, W2 > 0)

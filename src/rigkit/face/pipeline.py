@@ -2,13 +2,16 @@
 
 Estimation stage: deformation transfer of the generic blendshapes onto the
 actor's neutral (one factorisation for all shapes), rigid alignment of every
-scan (Procrustes on the rigid mask) and initial weights (bounded QP).
+scan (Procrustes on the rigid mask) and initial weights (bounded QP; a scan
+with guesses uses its guessed shapes and the unrequested ones that are a large
+part of it, :func:`rigkit.face.weights.add_extras`).
 Refinement stage, in rounds (:mod:`rigkit.face.refine`): the shapes' changes
 from the transferred ones given the weights, with a per-shape locality prior
 and a regularisation chosen by K-fold cross-validation over the scans; a shape
 is refined only if that lowers the held-out fit (or no fold can test it, see
 ``FaceParams.untested_shapes``); then new weights and a new alignment. A round
-is kept only if it lowers the cross-validated held-out fit.
+is kept only if it lowers the cross-validated held-out fit. Last, a session's
+guesses may fix each shape's overall scale (``FaceParams.guess_scale``).
 """
 
 from __future__ import annotations
@@ -24,9 +27,10 @@ from rigkit.core.topology import connected_components
 from rigkit.face.align import procrustes
 from rigkit.face.blendshapes import BlendshapeRig
 from rigkit.face.combos import check_combos, corrective_gradients, expand_bases, split_asymmetric
-from rigkit.face.refine import cross_validate, locality_weights, refine_offsets, selected_error, shrink_to_noise
+from rigkit.face.refine import (anchor_to_guesses, cross_validate, locality_weights, refine_offsets, selected_error,
+                                shrink_to_noise)
 from rigkit.face.transfer import GradientOperator, deformation_transfer
-from rigkit.face.weights import fit_weights
+from rigkit.face.weights import add_extras, fit_weights, scan_sparseness
 
 #: vertices the cross-validation measures at most (a regular subset of those some shape may move)
 CV_VERTICES = 4000
@@ -56,12 +60,29 @@ class FaceParams(Params):
         Values of ``beta`` tried.
     cv_folds : int
         Folds of the cross-validation over scans (at most the number of scans).
+    untested_shapes : str
+        A shape used by one scan only cannot be tested by any fold:
+        ``refine`` it at ``beta_untested``, or ``keep`` it as transferred.
+    beta_untested : float
+        Regularisation of an untested shape the weight QP put in its one scan
+        (it may be a spurious pick).
+    beta_requested : float
+        Regularisation of an untested shape its one scan's guesses name (a
+        session asked for it, so it is known to be there). Chosen on session
+        seeds 1 and 5 of ``bench/face.py``: 0.01 against 0.1 and 0.001.
+    noise_shrink : float
+        Factor on the noise energy each shape's update is shrunk against
+        (:func:`rigkit.face.refine.shrink_to_noise`; 0: no shrinkage).
     kappa, theta : float
         Locality prior ``((1 + r) / (kappa + r))^theta`` with ``r`` a shape's
         offset at a vertex over its own largest offset (EBFR's prior weights,
         made independent of the units and of each shape's size).
     sparseness : float
-        L1 weight of the weight QP, relative to each blendshape's squared size.
+        L1 weight of the weight QP, relative to each blendshape's squared size
+        (``l1_scale = "shape"``) or to the scan's size per unit of offset
+        (``"scan"``, :func:`rigkit.face.weights.scan_sparseness`).
+    l1_scale : str
+        ``shape`` or ``scan``.
     closeness : float
         Pull of the weights towards the user's guesses (same scale), in the
         estimation stage.
@@ -76,6 +97,17 @@ class FaceParams(Params):
         others stay at zero (EBFR's user-given weight vector per pose, where an
         unnamed shape means "not in this expression"). Scans without guesses
         may use every shape.
+    extra_gain, extra_size : float
+        A scan with guesses (and ``exclusive_guesses``) also uses a shape it
+        was not asked for when that shape removes at least ``extra_gain`` of
+        the scan's remaining squared residual and its offset is at least
+        ``extra_size`` times the requested shapes' offset
+        (:func:`rigkit.face.weights.add_extras`); ``extra_gain`` 1 or more: never.
+    guess_scale : float
+        How far a session's guesses fix each shape's overall scale, which
+        scans cannot tell from its weights (:func:`rigkit.face.refine.anchor_to_guesses`):
+        1 when the actor performed the guessed expressions in full, 0 (default)
+        keeps the transferred shape's scale.
     tolerance : float
         A round must lower the cross-validated held-out residual by this fraction.
     rigid_threshold : float
@@ -110,6 +142,7 @@ class FaceParams(Params):
     cv_folds: int = 4
     untested_shapes: str = "refine"
     beta_untested: float = 0.1
+    beta_requested: float = 0.01
     noise_shrink: float = 1.0
     kappa: float = 0.1
     theta: float = 2.0
@@ -118,6 +151,10 @@ class FaceParams(Params):
     closeness_final: float | None = None
     refit_weights: bool = True
     exclusive_guesses: bool = True
+    extra_gain: float = 0.5
+    extra_size: float = 0.3
+    guess_scale: float = 0.0
+    l1_scale: str = "shape"
     tolerance: float = 1e-3
     rigid_threshold: float = 0.02
     split_asymmetric: bool = False
@@ -135,11 +172,16 @@ class FaceParams(Params):
         check_number("cv_folds", self.cv_folds, lo=2, hi=100, integer=True)
         check_choice("untested_shapes", self.untested_shapes, ("refine", "keep"))
         check_number("beta_untested", self.beta_untested, lo=0, lo_open=True)
+        check_number("beta_requested", self.beta_requested, lo=0, lo_open=True)
         check_number("noise_shrink", self.noise_shrink, lo=0)
         check_number("kappa", self.kappa, lo=0, lo_open=True)
         check_number("theta", self.theta, lo=0, hi=100)
         check_number("sparseness", self.sparseness, lo=0)
         check_number("closeness", self.closeness, lo=0)
+        check_number("extra_gain", self.extra_gain, lo=0, lo_open=True)
+        check_number("extra_size", self.extra_size, lo=0)
+        check_number("guess_scale", self.guess_scale, lo=0, hi=1)
+        check_choice("l1_scale", self.l1_scale, ("shape", "scan"))
         if self.closeness_final is not None:
             check_number("closeness_final", self.closeness_final, lo=0)
         check_number("tolerance", self.tolerance, lo=0, hi=1)
@@ -199,6 +241,8 @@ class FaceResult:
         held-out squared residuals (``heldout_sq``; ``heldout_sq_transfer``
         for the transferred shapes), per-shape ``gains``, the ``selected``
         (refined) and ``untested`` shapes; :meth:`refinement_dict` summarises them.
+    scales : (k,) array
+        Each shape's scale set by the guesses (``FaceParams.guess_scale``; 1: unchanged).
     """
 
     rig: BlendshapeRig
@@ -217,6 +261,7 @@ class FaceResult:
     params: FaceParams = field(default_factory=FaceParams)
     cv: dict | None = None
     cv_log: list = field(default_factory=list)
+    scales: np.ndarray | None = None
 
     def to_dict(self) -> dict:
         diag = float(np.linalg.norm(self.rig.neutral.max(0) - self.rig.neutral.min(0)))
@@ -252,7 +297,10 @@ class FaceResult:
                 "cv_error_by_beta": {f"{b:.3g}": float(np.sqrt(e / base)) for b, e in zip(c["betas"], c["errors"])},
             })
         # beta: chosen by the cross-validation for the shapes it could test; the untested ones use beta_untested
-        out = {"rounds": rounds, "kept_round": self.best_iteration, "beta_untested": self.params.beta_untested}
+        out = {"rounds": rounds, "kept_round": self.best_iteration, "beta_untested": self.params.beta_untested,
+               "beta_requested": self.params.beta_requested}
+        if self.scales is not None:
+            out["guess_scale"] = {nm: float(c) for nm, c in zip(names, self.scales) if c != 1.0}
         c = self.cv
         if c is None:
             out.update(refined=[], untested=[], heldout_fit_vs_transfer=1.0, beta=None, shape_gain={})
@@ -332,6 +380,13 @@ def guesses_array(weights_init, scan_names, shape_names, source="weights-init") 
     return G
 
 
+def l1_weights(params: FaceParams, deltas, offsets):
+    """The weight QP's L1 weights for ``params.l1_scale``: ``sparseness``, or (s, k) relative to each scan."""
+    if params.l1_scale == "scan":
+        return scan_sparseness(deltas, offsets, params.sparseness)
+    return params.sparseness
+
+
 def scan_residuals(aligned, pred) -> np.ndarray:
     """RMS vertex distance per scan."""
     return np.sqrt(np.mean(np.sum((aligned - pred) ** 2, axis=2), axis=1))
@@ -353,7 +408,7 @@ def fit_scans(neutral, deltas, scans, rigid, params: FaceParams, guesses=None, r
     for _ in range(max(rounds, 1)):
         R, t, _ = procrustes(S[:, rigid], np.ascontiguousarray(target[:, rigid]))
         A = np.einsum("bij,bnj->bni", R, S) + t[:, None]
-        W = fit_weights(deltas, A - N, params.sparseness, params.closeness, guesses, solver=params.weight_solver,
+        W = fit_weights(deltas, A - N, l1_weights(params, deltas, A - N), params.closeness, guesses, solver=params.weight_solver,
                         refit=params.refit_weights)
         target = N + np.tensordot(W, deltas, axes=(1, 0))
     R, t, _ = procrustes(S[:, rigid], np.ascontiguousarray(target[:, rigid]))
@@ -467,9 +522,13 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         if guesses is not None and params.exclusive_guesses:
             support = np.isfinite(guesses)
             support[~support.any(axis=1)] = True
+        requested = support
+        has_guess = np.zeros(len(S), bool) if guesses is None else np.isfinite(guesses).any(axis=1)
         R, t, _ = procrustes(S[:, rig_idx], np.broadcast_to(N[rig_idx], (len(S), len(rig_idx), 3)).copy())
         aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
-        W = fit_weights(prior, aligned - N, params.sparseness, params.schedule("closeness", 0), guesses,
+        if requested is not None and params.extra_gain < 1:  # strong unrequested co-activations get their shape
+            support = add_extras(prior, aligned - N, requested, params.extra_gain, params.extra_size)
+        W = fit_weights(prior, aligned - N, l1_weights(params, prior, aligned - N), params.schedule("closeness", 0), guesses,
                         solver=params.weight_solver, refit=params.refit_weights, support=support)
         pred = N + np.tensordot(W, prior, axes=(1, 0))
         res = scan_residuals(aligned, pred)
@@ -514,14 +573,20 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
             untested = used & (cv["gains"] == 0)
             # the untested shapes at beta_untested, the others at the cross-validated beta: one solve, beta per
             # shape carried by the locality weights
-            scale = np.where(untested, params.beta_untested / cv["beta"], 1.0)
+            # (a shape a session asked for in its one scan is known to be in it: beta_requested; one the weight
+            # QP put in a single scan may be a spurious pick: beta_untested)
+            asked = np.zeros(k, bool) if requested is None else ((W > 0) & requested & has_guess[:, None]).any(axis=0)
+            beta_u = np.where(asked, params.beta_requested, params.beta_untested)
+            scale = np.where(untested, beta_u / cv["beta"], 1.0)
             x, e0 = refine_offsets(W, Rs, lam * scale[:, None], cv["beta"], chunk=params.chunk, noise_energy=True)
             # the measurement noise, from the scans' residuals on the rigid vertices (no shape moves them)
             noise_var = float(np.mean(res_rigid ** 2))
             x = shrink_to_noise(x, e0, params.noise_shrink * noise_var)
             deltas = prior + x * selected[:, None, None]
         with st.stage("align+weights"):
-            W = fit_weights(deltas, Y, params.sparseness, params.schedule("closeness", it), guesses,
+            if requested is not None and params.extra_gain < 1:
+                support = add_extras(deltas, Y, requested, params.extra_gain, params.extra_size)
+            W = fit_weights(deltas, Y, l1_weights(params, deltas, Y), params.schedule("closeness", it), guesses,
                             solver=params.weight_solver, refit=params.refit_weights, support=support)
             pred = N + np.tensordot(W, deltas, axes=(1, 0))
             R, t, _ = procrustes(S[:, rig_idx], np.ascontiguousarray(pred[:, rig_idx]))
@@ -543,12 +608,15 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         if not selected.any():
             break
 
-    deltas = best["deltas"]
+    deltas, W = best["deltas"], best["W"]
+    scales = np.ones(k)
+    if guesses is not None and params.guess_scale > 0:
+        deltas, W, scales = anchor_to_guesses(deltas, W, guesses, params.guess_scale, movable=free)
     with st.stage("combos"):
         cd = np.stack([deltas[expand_bases(combos[c], names)].sum(axis=0) + corrective[j]
                        for j, c in enumerate(combos)]) if combos else np.zeros((0, n, 3))
     rig = BlendshapeRig(N, deltas, names, generic.F, generic.polygons, generic.face_polygon, source="actor rig")
     return FaceResult(rig=rig, prior_deltas=prior, combo_names=list(combos), combo_deltas=cd, scan_names=scan_names,
-                      weights=best["W"], rotations=best["R"], translations=best["t"], residuals=residuals,
+                      weights=W, rotations=best["R"], translations=best["t"], residuals=residuals,
                       scan_residuals=best["res"], times=st.timings, iterations_run=it_run,
-                      best_iteration=best["it"], params=params, cv=best["cv"], cv_log=cv_log)
+                      best_iteration=best["it"], params=params, cv=best["cv"], cv_log=cv_log, scales=scales)

@@ -209,3 +209,50 @@ def selected_error(weights, R, fold_updates, selected) -> float:
     A = np.asarray(weights, dtype=np.float64)
     sel = np.asarray(selected, dtype=np.float64)
     return float(sum(np.sum((R[ho] - np.einsum("jk,knc->jnc", A[ho] * sel, x)) ** 2) for ho, x in fold_updates))
+
+
+def anchor_to_guesses(deltas, weights, guesses, strength: float = 1.0, movable=None):
+    """Fix each shape's scale (``w B = (w g)(B / g)``) by a session's guessed weights.
+
+    Scans alone cannot tell a shape's overall scale from its weights; a guess
+    of 1 means "the full expression". Shape ``i`` is scaled by
+    ``c_i = (sum_j w_ji G_ji / sum_j G_ji^2)^strength`` over the scans with a
+    guess ``G_ji > 0`` and a fitted weight ``w_ji > 0``, and its weights by
+    ``1 / c_i``, so every scan's fit is unchanged: ``strength`` 1 puts the
+    fitted weights on the guesses (on average, least squares), 0 keeps the
+    scale the scans were fitted at (the transferred shape's).
+
+    Parameters
+    ----------
+    deltas : (k, n, 3) float array
+    weights : (s, k) float array
+    guesses : (s, k) float array
+        NaN where a scan has no guess.
+    strength : float
+        In [0, 1]: how far the actor performed the guessed expressions.
+    movable : (k,) bool array, optional
+        Shapes that may be rescaled (default all).
+
+    Returns
+    -------
+    deltas (k, n, 3), weights (s, k), scales (k,)
+
+    Examples
+    --------
+    >>> B = np.ones((2, 4, 3)); W = np.array([[0.8, 0.0], [0.6, 0.3]])
+    >>> G = np.array([[1.0, np.nan], [1.0, np.nan]])
+    >>> D, W2, c = anchor_to_guesses(B, W, G)
+    >>> c.tolist(), W2[:, 0].round(3).tolist(), bool(np.allclose(W2 @ D[:, 0], W @ B[:, 0]))
+    ([0.7, 1.0], [1.143, 0.857], True)
+    """
+    D = np.asarray(deltas, dtype=np.float64)
+    W = np.asarray(weights, dtype=np.float64)
+    G = np.asarray(guesses, dtype=np.float64)
+    use = np.isfinite(G) & (G > 0) & (W > 0)
+    Gz = np.where(use, G, 0.0)
+    num, den = np.sum(W * Gz, axis=0), np.sum(Gz * Gz, axis=0)
+    c = np.where(den > 0, num / np.where(den > 0, den, 1.0), 1.0)
+    c = np.where(c > 0, c, 1.0) ** float(strength)
+    if movable is not None:
+        c = np.where(np.asarray(movable, bool), c, 1.0)
+    return D * c[:, None, None], W / c, c

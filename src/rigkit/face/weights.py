@@ -22,7 +22,7 @@ def weight_qp_terms(deltas, offsets, sparseness=0.0, closeness=0.0, guesses=None
     H = Bm @ Bm.T
     size = np.diag(H).copy()  # squared size of each blendshape
     size = np.maximum(size, 1e-12 * (size.max() or 1.0))
-    q = -(Y @ Bm.T) + sparseness * size
+    q = -(Y @ Bm.T) + np.broadcast_to(np.asarray(sparseness, dtype=np.float64), (len(Y), k)) * size
     P = H + 1e-12 * np.diag(size)
     if guesses is not None and closeness > 0:
         G = np.asarray(guesses, dtype=np.float64)
@@ -58,8 +58,10 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
         Blendshape offsets ``B_i``.
     offsets : (s, n, 3) float array
         Aligned scans minus the neutral, ``Y_j``.
-    sparseness : float
-        Weight of the L1 term (0: none).
+    sparseness : float or (s, k) float array
+        Weight of the L1 term (0: none); an array gives each scan's shapes
+        their own (e.g. 0 for the shapes a session asked for, more for the
+        others).
     closeness : float
         Weight of the pull towards ``guesses``.
     guesses : (s, k) float array, optional
@@ -99,12 +101,15 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
         guesses = np.asarray(guesses, dtype=np.float64)
         if guesses.shape != (s, k):
             raise InputError(f"weight guesses must be ({s}, {k}), got {guesses.shape}")
+    sparseness = np.asarray(sparseness, dtype=np.float64)
+    if sparseness.ndim and sparseness.shape != (s, k):
+        raise InputError(f"sparseness must be a number or ({s}, {k}), got {sparseness.shape}")
     if support is not None:
         support = np.broadcast_to(np.asarray(support, dtype=bool), (s, k))
         if not support.all():
             return _on_supports(B, Y, support, sparseness, closeness, guesses, lower, upper, solver, refit,
                                 support_tol)
-    if refit and sparseness > 0:
+    if refit and (sparseness > 0).any():
         W = fit_weights(B, Y, sparseness, closeness, guesses, lower, upper, solver)
         return _on_supports(B, Y, W > max(support_tol, lower), 0.0, closeness, guesses, lower, upper, solver)
     P, q = weight_qp_terms(B, Y, sparseness, closeness, guesses)
@@ -115,7 +120,7 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
     lb, ub = float(lower) * d, float(upper) * d
     W = np.empty((s, k))
     if solver == "lsq_linear":
-        if sparseness:
+        if sparseness.any():
             raise InputError("solver lsq_linear cannot handle a sparseness term; use clarabel")
         from scipy.optimize import lsq_linear
 
@@ -148,6 +153,99 @@ def fit_weights(deltas, offsets, sparseness: float = 0.0, closeness: float = 0.0
     return np.clip(W, lower, upper)
 
 
+def scan_sparseness(deltas, offsets, sparseness: float) -> np.ndarray:
+    """L1 weights (s, k) for :func:`fit_weights` that charge every shape the same per unit of offset it explains.
+
+    ``sparseness * ||Y_j|| / ||B_i||``: the L1 term becomes
+    ``sparseness ||Y_j|| sum_i ||B_i|| w_i``, the lasso on unit-size shapes
+    relative to the scan's size. A shape enters a scan when its direction
+    explains enough of the scan, whatever its size, and scaling a shape
+    (``w B = (w g)(B / g)``, the ambiguity scans cannot resolve) changes
+    neither which shapes are selected nor the fit; the per-shape form
+    (``sparseness`` alone, ``c_i = ||B_i||^2``) charges large shapes more per
+    unit of offset.
+
+    Examples
+    --------
+    >>> B = np.zeros((2, 1, 3)); B[0, 0, 0] = 1.0; B[1, 0, 1] = 2.0
+    >>> np.round(scan_sparseness(B, 3 * B[:1], 0.1), 6).tolist()
+    [[0.3, 0.15]]
+    """
+    B = np.asarray(deltas, dtype=np.float64)
+    Y = np.asarray(offsets, dtype=np.float64)
+    d = np.linalg.norm(B.reshape(len(B), -1), axis=1)
+    y = np.linalg.norm(Y.reshape(len(Y), -1), axis=1)
+    return sparseness * y[:, None] / np.maximum(d, 1e-12 * (d.max() if d.size else 1.0) + 1e-300)[None, :]
+
+
+def add_extras(deltas, offsets, support, min_gain: float = 0.5, min_size: float = 0.3, max_extra: int = 2) -> np.ndarray:
+    """Add to each scan's support the unrequested shapes that are a large part of what it shows.
+
+    An actor asked for one expression may also perform some of another (a
+    jaw that opens while it moves sideways); the requested shapes would then
+    absorb it. Greedy forward selection per scan: with the shapes in
+    ``support`` fitted by least squares, the shape outside it whose joint fit
+    (positive weight) removes the largest fraction of the scan's remaining
+    squared residual enters if that fraction is at least ``min_gain`` and its
+    offset (weight times shape) is at least ``min_size`` times that of the
+    requested shapes together; at most ``max_extra`` per scan. The size test
+    keeps a requested shape's own actor-specific change (a fraction of that
+    shape, which another shape may mimic) from being handed to another shape.
+    Both tests are ratios within the scan, so they depend neither on the
+    units nor on the shapes' sizes, nor on a shape's scale (``w B = (w g)(B / g)``).
+
+    Parameters
+    ----------
+    deltas : (k, n, 3) float array
+    offsets : (s, n, 3) float array
+    support : (s, k) bool array
+        Each scan's requested shapes (a row with none is left as it is).
+    min_gain, min_size, max_extra : float, float, int
+
+    Returns
+    -------
+    (s, k) bool array
+        ``support`` with the extra shapes added.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> B = rng.normal(size=(3, 50, 3))
+    >>> Y = np.stack([B[0] + 0.8 * B[2], B[0] + 0.2 * B[2]]) + 0.1 * rng.normal(size=(2, 50, 3))
+    >>> add_extras(B, Y, np.array([[True, False, False]] * 2)).astype(int).tolist()  # 0.2 B_2 is too small
+    [[1, 0, 1], [1, 0, 0]]
+    """
+    B = np.asarray(deltas, dtype=np.float64)
+    k = len(B)
+    Bm = B.reshape(k, -1)
+    Y = np.asarray(offsets, dtype=np.float64).reshape(len(offsets), -1)
+    H = Bm @ Bm.T
+    H = H + 1e-12 * (np.trace(H) / max(k, 1) + 1e-300) * np.eye(k)
+    b = Y @ Bm.T  # (s, k)
+    yy = np.einsum("ij,ij->i", Y, Y)
+    out = np.array(support, dtype=bool, copy=True)
+    for j in range(len(Y)):
+        S0 = np.nonzero(out[j])[0]
+        if len(S0) == 0:
+            continue
+        S = S0
+        for _ in range(max_extra):
+            e0 = yy[j] - b[j, S] @ np.linalg.solve(H[np.ix_(S, S)], b[j, S])
+            best, gain = -1, min_gain * e0
+            for i in np.nonzero(~out[j])[0]:  # candidates (a loop over shapes, each a small dense solve)
+                Si = np.append(S, i)
+                wi = np.linalg.solve(H[np.ix_(Si, Si)], b[j, Si])
+                g = e0 - (yy[j] - b[j, Si] @ wi)
+                req = wi[: len(S0)] @ H[np.ix_(S0, S0)] @ wi[: len(S0)]  # the requested shapes' offset, squared
+                if wi[-1] > 0 and g >= gain and wi[-1] ** 2 * H[i, i] >= min_size ** 2 * req:
+                    best, gain = i, g
+            if best < 0:
+                break
+            out[j, best] = True
+            S = np.append(S, best)  # the requested shapes first
+    return out
+
+
 def _on_supports(B, Y, support, sparseness, closeness, guesses, lower, upper, solver, refit=False,
                  support_tol=0.02) -> np.ndarray:
     """:func:`fit_weights` with the weights outside ``support`` (s, k) held at zero: one QP per distinct support."""
@@ -158,7 +256,8 @@ def _on_supports(B, Y, support, sparseness, closeness, guesses, lower, upper, so
         idx = np.nonzero(pattern)[0]
         if len(idx):
             g = None if guesses is None else guesses[np.ix_(rows, idx)]
-            out[np.ix_(rows, idx)] = fit_weights(B[idx], Y[rows], sparseness, closeness, g, lower, upper, solver,
+            sp_ = sparseness if np.ndim(sparseness) == 0 else np.asarray(sparseness)[np.ix_(rows, idx)]
+            out[np.ix_(rows, idx)] = fit_weights(B[idx], Y[rows], sp_, closeness, g, lower, upper, solver,
                                                  refit=refit, support_tol=support_tol)
     return np.clip(out, lower, upper)
 
