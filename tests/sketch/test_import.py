@@ -153,9 +153,9 @@ def test_bad_imports_leave_the_model_unchanged(worm_part, arm):
     with pytest.raises(InputError, match="NaN"):
         m.add_rig(mesh, skel, Wn)
     _unchanged(m, ops, parts)
-    # skeletons that are not one tree
+    # skeletons that cannot be made one tree (a forest is joined: tests/sketch/test_forest_import.py)
     C = np.array([[0.0, 0, 0], [0.2, 0, 0], [0.2, 0.2, 0], [0.5, 0.5, 0]])
-    for BE, what in (([[0, 1], [1, 2], [2, 0]], "cycle"), ([[0, 1], [2, 3]], "pieces"), ([[0, 1], [1, 2]], "point handles")):
+    for BE, what in (([[0, 1], [1, 2], [2, 0]], "cycle"), ([], "no bones")):
         with pytest.raises(InputError, match=what):
             m.add_rig(mesh, Skeleton(C, BE))
     with pytest.raises(InputError, match="Mesh"):

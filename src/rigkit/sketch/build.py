@@ -14,13 +14,15 @@ from __future__ import annotations
 import base64
 
 import numpy as np
+from scipy.sparse.csgraph import breadth_first_order, minimum_spanning_tree
+from scipy.spatial.distance import cdist
 
 from rigkit.core.errors import InputError
 from rigkit.core.mesh import Mesh
 from rigkit.core.progress import Stages
 from rigkit.core.rig import check_weights
 from rigkit.core.skeleton import Skeleton
-from rigkit.core.topology import is_closed_manifold
+from rigkit.core.topology import graph_components, is_closed_manifold
 from rigkit.skinning.heat import heat_weights
 from rigkit.sketch.chordal_axis import chordal_axis
 from rigkit.sketch.contour import parse_stroke, prepare_outline, signed_area
@@ -102,12 +104,120 @@ def build_part(stroke, canvas: Canvas, view=None, params: SketchParams = SketchP
     return Part(mesh=mesh, skeleton=skel, W=W, outline=raw, view=R)
 
 
-def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
-    """Validate an imported rig; returns ``(Part, operation)`` (see :meth:`RiggedModel.add_rig`).
+def join_forest(skeleton: Skeleton, W=None, source="import_rig"):
+    """A forest skeleton made one tree: ``(Skeleton, W or None, report)``.
 
-    The operation is the session-file object ``{"op": "import_rig", "V", "F",
-    "C", "BE", "W"}`` with the arrays at full precision and ``W`` as given or
-    computed (bone heat when ``W`` is None), before normalisation.
+    Joints on no bone (point handles: they carry no weights) are dropped and
+    the other joints renumbered in their order. Separate trees are then
+    joined by *connecting bones*, each from a joint of one tree to the root
+    joint of another (so every tree keeps its bones' directions), chosen as a
+    minimum spanning tree over the trees and pointing away from the tree of
+    the first joint.
+    The skeleton's bones keep their order and names; connecting bones follow,
+    with the default names (``bone<index>``, as a replayed session names
+    them). Given weights get a zero column for each;
+    without weights they take part in bone heat like any bone.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    W : (n, b) array, optional
+        Weights, one column per bone of ``skeleton``.
+    source : str
+        Name used in error messages.
+
+    Returns
+    -------
+    skeleton : Skeleton
+        One tree (unchanged when it already was one, with no point handle).
+    W : (n, b + k) array or None
+    report : dict
+        ``{"pieces", "connecting_bones", "dropped_joints"}``: the number of
+        trees found, of bones added and of joints dropped.
+
+    Raises
+    ------
+    InputError
+        No bone at all, or a cycle.
+
+    Examples
+    --------
+    Two bones apart and a point handle (joint 4):
+
+    >>> sk = Skeleton([[0.0, 0, 0], [0, 1, 0], [0, 3, 0], [0, 4, 0], [9, 9, 9]], [[0, 1], [2, 3]])
+    >>> one, _, report = join_forest(sk)
+    >>> one.BE.tolist(), one.names[-1], report
+    ([[0, 1], [2, 3], [1, 2]], 'bone2', {'pieces': 2, 'connecting_bones': 1, 'dropped_joints': 1})
+    """
+    if skeleton.n_bones == 0:
+        raise InputError("the imported skeleton has no bones", source)
+    if len(skeleton.tree.cycle_bones):
+        raise InputError(f"the imported skeleton has a cycle (bone {int(skeleton.tree.cycle_bones[0])}); "
+                         "a part's skeleton must be a tree", source)
+    keep = np.zeros(skeleton.n_joints, bool)
+    keep[skeleton.BE.ravel()] = True
+    new_index = np.cumsum(keep) - 1
+    C, BE = skeleton.C[keep], new_index[skeleton.BE]
+    k, label = graph_components(BE, len(C))
+    report = {"pieces": k, "connecting_bones": k - 1, "dropped_joints": int((~keep).sum())}
+    if k == 1 and keep.all():
+        return skeleton, W, report
+    links = np.zeros((0, 2), dtype=np.int64)
+    if k > 1:
+        tree_roots = Skeleton(C, BE).tree.root_joints  # one per tree
+        roots = np.empty(k, dtype=np.int64)
+        roots[label[tree_roots]] = tree_roots
+        links = _spanning_links(C, label, k, roots)
+        short = np.linalg.norm(C[links[:, 1]] - C[links[:, 0]], axis=1) <= 1e-12 * (float(np.linalg.norm(np.ptp(C, axis=0))) or 1.0)
+        if short.any():
+            a, b = np.flatnonzero(keep)[links[int(np.argmax(short))]]
+            raise InputError(f"joints {a} and {b} of separate pieces of the skeleton are at the same place; "
+                             "join the pieces with one joint", source)
+    names = tuple(skeleton.names) + tuple(f"bone{i}" for i in range(len(BE), len(BE) + len(links)))
+    joined = Skeleton(C, np.vstack([BE, links]), names, source=skeleton.source)
+    if W is not None:
+        W = np.asarray(W, dtype=np.float64)
+        W = np.hstack([W, np.zeros((W.shape[0], len(links)))])
+    return joined, W, report
+
+
+def _spanning_links(C: np.ndarray, label: np.ndarray, k: int, roots: np.ndarray) -> np.ndarray:
+    """Bones (k - 1, 2) joining the ``k`` trees of joints ``C`` (tree ``label``), outward from tree 0.
+
+    Each link runs from a joint of one tree to the root joint (``roots[t]``)
+    of the next, so every tree keeps its own bones' directions (libigl's
+    armadillo: the upper body's root to the pelvis, a spine bone). Which trees
+    are linked is a minimum spanning tree over the trees, the distance of two
+    trees being the shorter of "root of one to the closest joint of the other".
+    """
+    R = cdist(C[roots], C)  # (k, n): each tree's root to every joint
+    R[label[roots][:, None] == label[None, :]] = np.inf
+    order = np.argsort(label, kind="stable")
+    starts = np.searchsorted(label[order], np.arange(k))
+    to_root = np.minimum.reduceat(R[:, order], starts, axis=1)  # [b, a]: root of b to the closest joint of a
+    G = np.minimum(to_root, to_root.T)
+    # every spanning tree has k - 1 edges, so a constant shift keeps the minimum one and keeps 0 apart from "no edge"
+    G = G + 1.0 + G[np.isfinite(G)].max()
+    np.fill_diagonal(G, 0.0)  # no edge
+    _, pred = breadth_first_order(minimum_spanning_tree(G), 0, directed=False)
+    child = np.flatnonzero(pred >= 0)
+    parent = pred[child]
+    out = np.empty((len(child), 2), dtype=np.int64)
+    for i, (a, b) in enumerate(zip(parent.tolist(), child.tolist())):  # k - 1 pairs of trees, not joints
+        ja = np.flatnonzero(label == a)
+        out[i] = (ja[int(np.argmin(R[b, ja]))], roots[b])
+    return out
+
+
+def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
+    """Validate an imported rig; returns ``(Part, operation, report)`` (see :meth:`RiggedModel.add_rig`).
+
+    A forest skeleton is made one tree by :func:`join_forest` (``report`` is
+    its report). The operation is the session-file object ``{"op":
+    "import_rig", "V", "F", "C", "BE", "W"}`` of the joined rig, with the
+    arrays at full precision and ``W`` as given (with the connecting bones'
+    zero columns) or computed (bone heat when ``W`` is None), before
+    normalisation: replaying it gives the same part.
     """
     if not isinstance(mesh, Mesh):
         raise InputError(f"add_rig needs a rigkit Mesh, got {type(mesh).__name__}", source)
@@ -115,18 +225,9 @@ def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
         raise InputError(f"add_rig needs a rigkit Skeleton, got {type(skeleton).__name__}", source)
     mesh.require_closed_manifold(f"{source} mesh")
     mesh = Mesh(mesh.V, mesh.F, source=mesh.source or source)  # triangles only, as replay rebuilds it
-    if skeleton.n_bones == 0:
-        raise InputError("the imported skeleton has no bones", source)
-    tree = skeleton.tree
-    if len(tree.cycle_bones):
-        raise InputError(f"the imported skeleton has a cycle (bone {int(tree.cycle_bones[0])}); a part's skeleton must be a tree",
-                         source)
-    if len(tree.root_joints) != 1:
-        raise InputError(f"the imported skeleton has {len(tree.root_joints)} separate pieces; a part's skeleton must be one tree",
-                         source)
-    if len(skeleton.point_handles):
-        raise InputError(f"the imported skeleton has point handles (joints {skeleton.point_handles.tolist()[:5]} are on no bone)",
-                         source)
+    if W is not None:
+        check_weights(W, mesh.n_vertices, skeleton.n_bones, f"{source} weights")
+    skeleton, W, report = join_forest(skeleton, W, source)
     skeleton = Skeleton(skeleton.C, skeleton.BE, skeleton.names, source=skeleton.source)
     if W is None:
         W = heat_weights(mesh, skeleton).W
@@ -139,7 +240,7 @@ def import_rig_part(mesh, skeleton, W=None, source="import_rig"):
     part = Part(mesh=mesh, skeleton=skeleton, W=Wn / s)
     op = {"op": "import_rig", "V": encode_array(mesh.V, "<f8"), "F": encode_array(mesh.F, "<i4"),
           "C": encode_array(skeleton.C, "<f8"), "BE": encode_array(skeleton.BE, "<i4"), "W": weights_json(Wraw)}
-    return part, op
+    return part, op, report
 
 
 #: the dtypes of an encoded array (:func:`encode_array`): little-endian float64 and int32

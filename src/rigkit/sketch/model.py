@@ -254,7 +254,9 @@ class RiggedModel:
             model's world: the canvas spans ``[-1, 1]`` along its longer side).
             Only its vertices and triangles are kept.
         skeleton : Skeleton
-            A tree: at least one bone, connected, no cycles, no point handles.
+            At least one bone and no cycle. A forest is joined into one tree
+            and point handles are dropped (:func:`~rigkit.sketch.build.join_forest`;
+            the counts are in this operation's entry of ``stats()["operations"]``).
         W : (n, b) array, optional
             Skinning weights, one column per bone of ``skeleton``. Negative
             entries are set to 0 and rows renormalised to sum 1; a row with no
@@ -269,7 +271,7 @@ class RiggedModel:
         Raises
         ------
         InputError
-            Open or non-manifold mesh, a skeleton that is not a tree, weights of
+            Open or non-manifold mesh, a skeleton without bones or with a cycle, weights of
             the wrong shape, non-finite or with an all-zero row. The model is
             unchanged.
 
@@ -281,8 +283,9 @@ class RiggedModel:
         session rebuilds the part bit for bit without recomputing weights.
         """
         t = time.perf_counter()
-        part, op = import_rig_part(mesh, skeleton, W)
+        part, op, report = import_rig_part(mesh, skeleton, W)
         self._commit(op, self.parts + (part,), seconds=time.perf_counter() - t, src=self._src_append(part))
+        self.timings[-1].update(report)  # what join_forest did, in stats()["operations"]
         return len(self.parts) - 1
 
     def cut(self, stroke, view=None, keep: str = "both") -> list[int]:
