@@ -27,6 +27,7 @@ def test_the_armadillo_imports_over_http_and_its_session_loads_back(live_server,
     sk = st["skeleton"]
     # 17 joints on bones (the two ears dropped), the 15 bones of the file and one connecting bone: one tree
     assert len(sk["joints"]) == 17 and len(sk["bones"]) == 16
+    assert st["notice"] == "joined the skeleton's separate trees with 1 connecting bone and dropped 2 joints on no bone (point handles)"
     assert len({h for (h, _), p in zip(sk["bones"], sk["parents"]) if p < 0}) == 1  # the root bones share one joint
     status, _, session = server.request("GET", "/api/session.json", sid=sid)
     assert status == 200 and len(session) < LIMITS["max_upload"]

@@ -106,7 +106,8 @@ def _ellipse(cx, cy, rx, ry, n=120):
 
 
 def _check_state(st, posed=False):
-    assert set(st) == set(STATE_FIELDS) - ({"posed_position"} if not posed else set())
+    optional = {"notice"} | ({"posed_position"} if not posed else set())  # notice: only where an import changed the rig
+    assert set(STATE_FIELDS) - optional <= set(st) <= set(STATE_FIELDS) - ({"posed_position"} if not posed else set())
     if st["mesh"] is None:
         assert st["skeleton"] is None and st["skin"] is None and st["parts"] == [] and st["pose"] is None
         return

@@ -515,7 +515,7 @@ export class App {
       } else throw new Error('choose a .glb file, or an .obj with an optional .tgf');
       this.applyState(st);
       this.frame();
-      this.ui.setStatus(`imported ${files.map((f) => f.name).join(' + ')}`);
+      this.ui.setStatus(`imported ${files.map((f) => f.name).join(' + ')}${st.notice ? `: ${st.notice}` : ''}`);
       this.scheduleAutosave();
     } catch (err) { this.ui.setStatus(humanError('import', err), true); }
   }

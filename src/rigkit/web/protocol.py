@@ -545,6 +545,7 @@ STATE_FIELDS = {
     "pose": "list of [x, y, z, w] per bone, or null",
     "keys": "list of the keyframes' times in seconds, sorted",
     "posed_position": "base64 Float32Array (n, 3): LBS-posed positions (only with ?posed=1)",
+    "notice": "str: what an import changed in the rig (skeleton pieces joined, point handles dropped; only in an import's answer, when it changed something)",
 }
 #: the fields of ``state.mesh``
 MESH_FIELDS = {
@@ -610,7 +611,7 @@ def encode_state(model, rev: int, op_ms: float = 0.0, posed: bool = False) -> di
     --------
     >>> from rigkit.sketch.model import RiggedModel
     >>> st = encode_state(RiggedModel(), rev=0)
-    >>> st["mesh"], st["can_undo"], sorted(st) == sorted(set(STATE_FIELDS) - {"posed_position"})
+    >>> st["mesh"], st["can_undo"], sorted(st) == sorted(set(STATE_FIELDS) - {"posed_position", "notice"})
     (None, False, True)
     """
     m = model

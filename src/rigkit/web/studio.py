@@ -38,6 +38,18 @@ from rigkit.web.protocol import (
 )
 
 
+def _import_notice(operations: list) -> str:
+    """One sentence on what importing changed in the skeleton (``""`` when nothing), from the ops' stats."""
+    pieces = sum(op.get("connecting_bones", 0) for op in operations)
+    dropped = sum(op.get("dropped_joints", 0) for op in operations)
+    said = []
+    if pieces:
+        said.append(f"joined the skeleton's separate trees with {pieces} connecting bone{'s' * (pieces > 1)}")
+    if dropped:
+        said.append(f"dropped {dropped} joint{'s' * (dropped > 1)} on no bone (point handles)")
+    return " and ".join(said)
+
+
 def _named(data, name: str):
     """``data`` (bytes or text) as a file object called ``name``, so that errors name it."""
     f = io.BytesIO(data) if isinstance(data, bytes) else io.StringIO(data)
@@ -247,7 +259,11 @@ class Studio:
                 raise RequestError(
                     f"this import's session file would be {size / 1e6:.1f} MB, more than the {self.max_session_bytes / 1e6:.1f} MB "
                     "the studio loads back (max_upload); import a smaller mesh", "import")
-        return self._replace(new)
+        state = self._replace(new)
+        notice = _import_notice(new.stats()["operations"])
+        if notice:
+            state["notice"] = notice
+        return state
 
     def _replace(self, model) -> dict:
         with self.lock:
