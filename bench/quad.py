@@ -13,10 +13,23 @@ rerun until its count is) and measured the same way:
   the input mesh's weights interpolated at its vertices (barycentric, at the
   closest input point). For each main joint (every non-root bone whose blend
   zone holds at least 2 % of the input's vertices) the bone is bent by 75
-  degrees about an axis across it; the measure is the mean absolute change
-  of the corner angles, rest to posed, over the faces *at the bent joint*
-  (mean child-subtree weight of the face in [0.1, 0.9]), averaged over the
-  joints, for LBS and DQS.
+  degrees about an axis across it (``d x e``: ``d`` the bone, ``e`` the
+  coordinate axis least along it); the measure is the mean absolute change
+  of the corner angles, rest to posed, over every corner of the faces *at
+  the bent joint* (mean child-subtree weight of the face in [0.1, 0.9]; all
+  faces, the peers' triangles and pentagons too), averaged over the joints,
+  for LBS and DQS. ``*_across`` columns bend about the other direction
+  across the bone (``d x (d x e)``).
+
+Two rigkit rows: ``rigkit quad`` follows the rig field alone;
+``rigkit quad + poses`` uses the deformation-aware alignment
+(:mod:`rigkit.field.quad.strain`) with sample poses that bend each main joint
+about the measure's axis by +-60 degrees (the animation's bend axes known,
+not its angle); its ``*_across`` columns show what happens for a bend the
+sample poses did not contain. ``rigkit quad + 2-axis poses`` uses
+:func:`rigkit.field.quad.strain.bend_poses` (two axes across each bone, 90
+degrees apart, not the measure's, +-60 degrees): the axes not known. The
+peers take no poses.
 
 The peers run in their own virtual environment (they are not rigkit
 dependencies)::
@@ -50,6 +63,7 @@ from rigkit.field import compute_rig_field
 from rigkit.field.quad import QuadParams, quad_mesh
 from rigkit.field.quad.base import normalized
 from rigkit.field.quad.metrics import closest_points, corner_measures, surface_normals_at
+from rigkit.field.quad.strain import bend_poses, blend_with_field, main_joints, strain_crosses, subtree_mask
 from rigkit.io import read_dmat, read_mesh, read_tgf, write_mesh
 from rigkit.skinning.deform import pose_vertices
 
@@ -57,6 +71,8 @@ ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT.parent / "shared" / "data"
 PEERS = ("pyinstantmeshes==1.0.0", "pyquadriflow==0.0.4")
 BEND_DEG = 75.0
+#: the deformation-aware rows align with the measure's bend axes bent by +- this (the measure bends BEND_DEG)
+SAMPLE_DEG = 60.0
 
 #: runs in the peers' venv: python worker.py IN.obj OUT.npz METHOD TARGET
 WORKER = r'''
@@ -165,33 +181,25 @@ def polygon_quality(X, polys, V, F) -> dict:
     }
 
 
-def subtree(skel, b) -> np.ndarray:
-    """Bone ``b`` and its descendants (tree order), as a mask over bones."""
-    P = skel.tree.P
-    m = np.zeros(skel.n_bones, bool)
-    m[b] = True
-    for _ in range(skel.n_bones):
-        m |= (P >= 0) & m[np.maximum(P, 0)]
-    return m
+def joint_poses(skel, Wv, deg: float = BEND_DEG, across: bool = False, signs=(1.0,)) -> list:
+    """(bone, quats, child-subtree mask) for each main joint (:func:`rigkit.field.quad.strain.main_joints`).
 
-
-def joint_poses(skel, Wv) -> list:
-    """(bone, quats, child-subtree mask) for each main joint: non-root bones with a blend zone >= 2 % of the vertices."""
+    The bone is bent by ``deg`` about ``axis = d x e`` (``d`` the bone, ``e``
+    the coordinate axis least along it), or with ``across`` about ``d x axis``
+    (the other bending direction); one entry per sign in ``signs``.
+    """
     out = []
     heads, tails = skel.C[skel.tree.BE[:, 0]], skel.C[skel.tree.BE[:, 1]]
-    for b in range(skel.n_bones):
-        if skel.tree.P[b] < 0:
-            continue
-        m = subtree(skel, b)
-        w = Wv[:, m].sum(1)
-        if np.mean((w > 0.1) & (w < 0.9)) < 0.02:
-            continue
+    for b in main_joints(skel, Wv):
         d = normalized((tails[b] - heads[b])[None])[0]
         e = np.eye(3)[np.argmin(np.abs(d))]
         axis = normalized(np.cross(d, e)[None])[0]
-        Q = np.tile([0.0, 0, 0, 1], (skel.n_bones, 1))
-        Q[b] = axis_angle_quat(axis, np.radians(BEND_DEG))
-        out.append((b, Q, m))
+        if across:
+            axis = np.cross(d, axis)
+        for sign in signs:
+            Q = np.tile([0.0, 0, 0, 1], (skel.n_bones, 1))
+            Q[b] = axis_angle_quat(axis, sign * np.radians(deg))
+            out.append((b, Q, subtree_mask(skel, b)))
     return out
 
 
@@ -203,21 +211,33 @@ def corner_angles(X, P):
     return np.degrees(np.arccos(np.clip((u * w).sum(2), -1, 1)))
 
 
-def deformation(X, P, V, F, W, skel, poses) -> dict:
-    """Mean |corner angle change| over faces at the bent joint, averaged over the joints, LBS and DQS."""
+def deformation(X, polys, V, F, W, skel, pose_sets: dict) -> dict:
+    """Mean |corner angle change| over every corner of the faces at the bent joint (all faces, quads or not).
+
+    Averaged over the joints of each pose set, for LBS and DQS; keys
+    ``f"{deformer}{suffix}"`` for each ``suffix: poses`` of ``pose_sets``.
+    """
     Wx = interpolate_weights(V, F, W, X)
-    rest = corner_angles(X, P)
+    groups = {}
+    for p in polys:
+        groups.setdefault(len(p), []).append(p)
+    groups = [np.asarray(g, np.int64) for g in groups.values()]
+    rest = [corner_angles(X, P) for P in groups]
     out = {}
-    for deformer in ("lbs", "dqs"):
-        vals = []
-        for _, Q, m in poses:
-            wf = Wx[:, m].sum(1)[P].mean(1)
-            at = (wf >= 0.1) & (wf <= 0.9)
-            if not at.any():
-                continue
-            Y = pose_vertices(X, Wx, skel, Q, deformer)
-            vals.append(float(np.abs(corner_angles(Y, P[at]) - rest[at]).mean()))
-        out[deformer] = float(np.mean(vals)) if vals else float("nan")
+    for suffix, poses in pose_sets.items():
+        for deformer in ("lbs", "dqs"):
+            vals = []
+            for _, Q, m in poses:
+                Y = pose_vertices(X, Wx, skel, Q, deformer)
+                diffs = []
+                for P, r in zip(groups, rest):
+                    wf = Wx[:, m].sum(1)[P].mean(1)
+                    at = (wf >= 0.1) & (wf <= 0.9)
+                    diffs.append(np.abs(corner_angles(Y, P[at]) - r[at]).ravel())
+                diffs = np.concatenate(diffs)
+                if len(diffs):
+                    vals.append(float(diffs.mean()))
+            out[deformer + suffix] = float(np.mean(vals)) if vals else float("nan")
     return out
 
 
@@ -253,14 +273,33 @@ def main(argv=None) -> int:
                   f"{field.sings.count} singularities", file=sys.stderr)
             obj = work / f"{name}.obj"
             write_mesh(obj, mesh)
-            poses = joint_poses(skel, W)
-            tri = deformation(mesh.V, mesh.F, mesh.V, mesh.F, W, skel, poses)
+            pose_sets = {"": joint_poses(skel, W), "_across": joint_poses(skel, W, across=True)}
+            tri = deformation(mesh.V, mesh.F, mesh.V, mesh.F, W, skel, pose_sets)
             rows.append({"mesh": name, "count": 0, "method": "input triangles", **tri})
+            # deformation-aware alignment: the bend axes of the measure known, bent +-SAMPLE_DEG (not BEND_DEG)
+            t = time.perf_counter()
+            kappa = QuadParams().strain_kappa
+            sample = [Q for _, Q, _ in joint_poses(skel, W, SAMPLE_DEG, signs=(1.0, -1.0))]
+            raw_strain, _ = blend_with_field(mesh.V, mesh.F, field.raw, strain_crosses(mesh.V, mesh.F, W, skel, sample),
+                                             kappa)
+            t_strain = time.perf_counter() - t
+            # and without knowing the axes: two axes across each bone (not the measure's), +-SAMPLE_DEG
+            around = bend_poses(skel, W, SAMPLE_DEG, axes=2)
+            raw_around, _ = blend_with_field(mesh.V, mesh.F, field.raw, strain_crosses(mesh.V, mesh.F, W, skel, around),
+                                             kappa)
             for count in args.counts:
                 t = time.perf_counter()
                 q = quad_mesh(mesh, field.raw, QuadParams(faces=count))
                 tq = time.perf_counter() - t
-                entries = [("rigkit quad", q.V, [list(r) for r in q.QF], tq)]
+                t = time.perf_counter()
+                qs = quad_mesh(mesh, raw_strain, QuadParams(faces=count))
+                ts = time.perf_counter() - t + t_strain
+                t = time.perf_counter()
+                qa = quad_mesh(mesh, raw_around, QuadParams(faces=count))
+                ta = time.perf_counter() - t
+                entries = [("rigkit quad", q.V, [list(r) for r in q.QF], tq),
+                           ("rigkit quad + poses", qs.V, [list(r) for r in qs.QF], ts),
+                           ("rigkit quad + 2-axis poses", qa.V, [list(r) for r in qa.QF], ta)]
                 if py is not None:
                     for method in ("im-default", "im-extrinsic", "im-purequad", "quadriflow"):
                         try:
@@ -271,8 +310,7 @@ def main(argv=None) -> int:
                         entries.append((method, Xp, polys, tp))
                 for method, X, polys, tm in entries:
                     stat = polygon_quality(X, polys, mesh.V, mesh.F)
-                    quads = np.array([p for p in polys if len(p) == 4], np.int64).reshape(-1, 4)
-                    dfm = deformation(X, quads, mesh.V, mesh.F, W, skel, poses)
+                    dfm = deformation(X, polys, mesh.V, mesh.F, W, skel, pose_sets)
                     rows.append({"mesh": name, "count": count, "method": method, "time_s": tm, **stat, **dfm})
                     print(f"  {name} {count} {method}: {stat['quads']} quads, dqs {dfm['dqs']:.2f}", file=sys.stderr)
     print_table(rows)
@@ -283,15 +321,17 @@ def main(argv=None) -> int:
 
 def print_table(rows):
     cols = ("mesh", "count", "method", "faces", "quad_pct", "irregular", "valence2", "angle_dev", "sj_min", "sj_mean",
-            "inverted", "closed_manifold", "hausdorff_pct", "time_s", "lbs", "dqs", "dqs_vs_best_peer")
+            "inverted", "closed_manifold", "hausdorff_pct", "time_s", "lbs", "dqs", "dqs_vs_best_peer", "lbs_across",
+            "dqs_across", "dqs_across_vs_best_peer")
     head = "| " + " | ".join(cols) + " |"
     print(head)
     print("|" + "---|" * len(cols))
     for r in rows:
-        if r["method"] == "rigkit quad":
-            peers = [x["dqs"] for x in rows if x["mesh"] == r["mesh"] and x["count"] == r["count"]
-                     and x["method"] not in ("rigkit quad", "input triangles") and np.isfinite(x["dqs"])]
-            r["dqs_vs_best_peer"] = r["dqs"] / min(peers) if peers else float("nan")
+        if r["method"].startswith("rigkit"):
+            for key in ("dqs", "dqs_across"):
+                peers = [x[key] for x in rows if x["mesh"] == r["mesh"] and x["count"] == r["count"]
+                         and not x["method"].startswith(("rigkit", "input")) and np.isfinite(x[key])]
+                r[key + "_vs_best_peer"] = r[key] / min(peers) if peers else float("nan")
         cells = []
         for c in cols:
             v = r.get(c, "")

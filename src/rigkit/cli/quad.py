@@ -33,7 +33,12 @@ def register(sub):
     n = p.add_mutually_exclusive_group()
     n.add_argument("--faces", type=int, metavar="N", help="target number of quads (default 5000; result within 5%%)")
     n.add_argument("--edge-length", type=float, metavar="L", help="target quad edge length instead of a count")
-    add_settings(p, "QuadParams (faces, edge_length, tolerance, calibration_steps, iterations, smoothing)")
+    p.add_argument("--pose", action="append", metavar="POSE.dmat",
+                   help="a sample pose (DMAT, 4 values per bone) the mesh will be animated with; repeat it. Near "
+                        "the joints the quads then follow the directions in which the skin stretches under these "
+                        "poses (blended with the rig field)")
+    add_settings(p, "QuadParams (faces, edge_length, tolerance, calibration_steps, iterations, smoothing, "
+                    "strain_kappa)")
     p.add_argument("--glb", metavar="OUT.glb", help="also write the quad mesh skinned (weights computed on it)")
     p.add_argument("--png", action="store_true", help="also write OUT.png, a figure of the quads")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
@@ -44,6 +49,7 @@ def run(args) -> int:
     # Deferred imports: the field and quad pipelines load only when the command runs (`rigkit --help` stays fast)
     from rigkit.field.quad import QuadParams, rig_quad_mesh  # deferred, see above
     from rigkit.io.directional import read_rawfield  # deferred, see above
+    from rigkit.skinning.deform import read_pose  # deferred, see above
 
     if not str(args.output).lower().endswith(".obj"):
         raise InputError("the quad mesh is written as OBJ (the format that keeps quads): give OUT.obj", args.output)
@@ -52,7 +58,7 @@ def run(args) -> int:
     glb = outs.add(args.glb, "--glb", suffixes=(".glb",)) if args.glb else None
     png = outs.add(str(args.output)[:-4] + ".png", "--png", suffixes=(".png",)) if args.png else None
     json_out = outs.add(args.json, "--json", suffixes=(".json",)) if args.json else None
-    outs.check_inputs(args.mesh, args.rig, args.weights, args.field, args.settings)
+    outs.check_inputs(args.mesh, args.rig, args.weights, args.field, args.settings, *(args.pose or []))
     prog = Progress(["read", "field and quads", "output"], args.quiet, desc="quad")
     with outs, contextlib.closing(prog):
         with prog.step("read"):
@@ -67,9 +73,11 @@ def run(args) -> int:
                 W = check_weights(read_dmat(args.weights), mesh.n_vertices, skel.n_bones, args.weights)
             if args.field:
                 raw = read_rawfield(args.field)
+            poses = [read_pose(p, skel.n_bones) for p in args.pose or []]
         with prog.step("field and quads"):
             res = rig_quad_mesh(mesh, skel, raw=raw, W=W, skinning=args.skinning, params=params,
-                                field_source=args.field, skin_result=bool(args.glb), progress=prog)
+                                field_source=args.field, skin_result=bool(args.glb), poses=poses or None,
+                                progress=prog)
         with prog.step("output"):
             qmesh = res.quad.mesh()
             write_mesh(outs.stage(obj), qmesh)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from rigkit.cli.main import main
-from rigkit.io import read_mesh, write_mesh, write_tgf
+from rigkit.io import read_mesh, write_dmat, write_mesh, write_tgf
 from rigkit.io.gltf import read_glb
 from rigkit.io.directional import write_rawfield
 
@@ -55,6 +55,25 @@ def test_quad_command_reads_a_field_file(tmp_path, capsule_files):
     assert rc == 0
     stats = json.loads(st.read_text())
     assert stats["field"] == "given" and stats["closed_manifold"]
+
+
+def test_quad_command_with_sample_poses(tmp_path, capsule_files):
+    d = capsule_files
+    Q = np.tile([0.0, 0, 0, 1], (2, 1))
+    Q[1] = [np.sin(np.radians(30)), 0, 0, np.cos(np.radians(30))]  # 60 degrees about x
+    write_dmat(tmp_path / "bend.dmat", Q.reshape(-1, 1))
+    write_dmat(tmp_path / "short.dmat", Q[:1].reshape(-1, 1))
+    st = tmp_path / "q.json"
+    rc = main(["quad", str(d / "capsule.obj"), str(d / "capsule.tgf"), "--field", str(d / "capsule.rawfield"),
+               "--skinning", "heat", "--pose", str(tmp_path / "bend.dmat"), "--faces", "600",
+               "-o", str(tmp_path / "q.obj"), "--json", str(st), "--quiet"])
+    assert rc == 0
+    stats = json.loads(st.read_text())
+    assert stats["alignment"] == "rig field + strain under sample poses" and stats["strain_faces"] > 0
+    assert stats["closed_manifold"] and stats["inverted_quads"] == 0
+    rc, err = run_cli(["quad", str(d / "capsule.obj"), str(d / "capsule.tgf"), "--pose", str(tmp_path / "short.dmat"),
+                       "-o", str(tmp_path / "x.obj"), "--quiet"])
+    assert rc == 2 and err.count("\n") == 1 and "short.dmat: pose has 4 values" in err, err
 
 
 def test_bad_inputs_exit_2_with_one_line(tmp_path, capsule_files, capsule_case):

@@ -38,6 +38,11 @@ class QuadParams(Params):
         Diffuse the field's crosses over about this many lattice cells before
         the position field (4-RoSy averaging, ``(scale * s / edge)^2``
         Jacobi steps); 0 keeps the field exactly.
+    strain_kappa : float
+        With sample poses (deformation-aware alignment,
+        :mod:`rigkit.field.quad.strain`): the stretch anisotropy
+        ``sigma1 - sigma2`` at which the principal stretch directions and the
+        rig field weigh equally (confidence ``a / (a + strain_kappa)``).
     """
 
     faces: int = 5000
@@ -45,8 +50,9 @@ class QuadParams(Params):
     tolerance: float = 0.04
     calibration_steps: int = 8
     iterations: int = 40
-    smoothing: int = 5
+    smoothing: int = 10
     orientation_smoothing: float = 0.0
+    strain_kappa: float = 0.05
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -60,6 +66,7 @@ class QuadParams(Params):
         check_number("iterations", self.iterations, lo=1, hi=1000)
         check_number("smoothing", self.smoothing, lo=0, hi=100)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
+        check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
 
 
 def normalized(X: np.ndarray) -> np.ndarray:

@@ -311,12 +311,20 @@ def edge_diagonality(P, NV, QV, a, b) -> np.ndarray:
     return out / 2.0
 
 
+#: the last pairing pass takes quads whose corners are within (LOOSEST_DEG, 180 - LOOSEST_DEG) degrees
+LOOSEST_DEG = 20.0
+
+
 def pair_triangles(Fq, P, NV, QV):
     """Step 3: merge triangle pairs across diagonal edges; returns quads (q, 4) and left-over triangles (t, 3).
 
     A first pass merges only across edges at least 22.5 degrees off the cross
     whose four outer sides are within 25 degrees of it; a second pass merges
-    what is left wherever the quad's corners stay within 40..140 degrees.
+    what is left wherever the quad's corners stay within 40..140 degrees,
+    then augmenting paths triangle-quad-triangle; a last pass (matching, then
+    paths) takes any convex quad with corners within ``LOOSEST_DEG`` of a
+    straight or zero angle (two left-over triangles become three quads each
+    after the split, six irregular corners, where one poor quad becomes four).
 
     Examples
     --------
@@ -359,11 +367,16 @@ def pair_triangles(Fq, P, NV, QV):
     deg = np.bincount(np.concatenate([ea, eb]), minlength=nq)
     free = np.ones(m, bool)
     merged = np.zeros(len(h), bool)
+    loosest = valid & (np.abs(cosang) <= np.cos(np.radians(LOOSEST_DEG))).all(1)
     for ok, score in ((strict, diag - sides.mean(1)), (loose, -np.abs(cosang).max(1) - sides.mean(1) / 45.0)):
         match_rounds(np.flatnonzero(ok), score, f, g, ea, eb, deg, free, merged)
-    for _ in range(6):
-        if not augment(loose, f, g, ea, eb, deg, free, merged):
-            break
+    for ok in (loose, loosest):
+        if ok is loosest:
+            match_rounds(np.flatnonzero(ok), -np.abs(cosang).max(1) - sides.mean(1) / 45.0, f, g, ea, eb, deg, free,
+                         merged)
+        for _ in range(6):
+            if not augment(ok, f, g, ea, eb, deg, free, merged):
+                break
     quads = quad[merged]
     tris = Fq[free]
     return quads, tris
@@ -454,34 +467,35 @@ def match_rounds(cand, score, f, g, ea, eb, deg, free, merged, rounds: int = 12)
         np.subtract.at(deg, eb[win], 1)
 
 
-def catmull_clark_split(quads: np.ndarray, tris: np.ndarray, P: np.ndarray, edge_points=None, centers=None):
-    """Step 4: every quad into 4 quads, every triangle into 3.
+def catmull_clark_split(polys: list, P: np.ndarray, edge_points=None, centers=None):
+    """Step 5: every polygon of ``d`` sides into ``d`` quads (quads into 4, triangles into 3, pentagons into 5).
 
     Parameters
     ----------
-    quads : (q, 4) int
-    tris : (t, 3) int
+    polys : list of (k, d) int arrays
+        The polygons, one array per width ``d``.
     P : (n, 3) float
     edge_points : (keys, positions), optional
         Positions of the new edge points, looked up by the sorted key
         ``min * n + max`` of each side; default the side's midpoint.
-    centers : ((q, 3), (t, 3)) float, optional
-        Positions of the face points; default the polygon centroids.
+    centers : list of (k, 3) float, optional
+        Positions of the face points, one array per entry of ``polys``;
+        default the polygon centroids.
 
     Returns
     -------
-    X : (n + sides + q + t, 3) float
-    QF : (4 q + 3 t, 4) int
+    X : (n + sides + faces, 3) float
+    QF : (sum of d k, 4) int
 
     Examples
     --------
     >>> P = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> X, Q = catmull_clark_split(np.zeros((0, 4), int), np.array([[0, 1, 2]]), P)
+    >>> X, Q = catmull_clark_split([np.zeros((0, 4), int), np.array([[0, 1, 2]])], P)
     >>> X.shape, Q.shape, Q[0].tolist()
     ((7, 3), (3, 4), [0, 3, 6, 4])
     """
     nq = len(P)
-    polys = [(quads, 4), (tris, 3)]
+    polys = [(p, p.shape[1]) for p in polys]
     sides = np.concatenate([np.stack([p.T.ravel(), np.roll(p, -1, axis=1).T.ravel()], 1) for p, _ in polys])
     key = np.minimum(sides[:, 0], sides[:, 1]) * nq + np.maximum(sides[:, 0], sides[:, 1])
     ukey, inv = np.unique(key, return_inverse=True)
@@ -506,6 +520,93 @@ def catmull_clark_split(quads: np.ndarray, tris: np.ndarray, P: np.ndarray, edge
         centers = [P[p].mean(axis=1) if len(p) else np.zeros((0, 3)) for p, _ in polys]
     X = np.concatenate([P, Xe, *centers])
     return X, np.concatenate(out).astype(np.int64)
+
+
+def merge_pentagons(quads: np.ndarray, tris: np.ndarray, P: np.ndarray, NV: np.ndarray,
+                    rounds: int = 4, bound_deg: float = 20.0):
+    """Merge left-over triangles into a neighbouring quad (a pentagon) where that makes two vertices regular.
+
+    After the split a triangle is three quads around a valence-3 point and a
+    pentagon five around a valence-5 point, so the centre costs the same; but
+    the side they shared goes, and with it one edge at each of its two ends:
+    where both ends have five or more edges that takes both one step towards
+    valence 4. Taken only where the pentagon is convex (seen along ``NV``)
+    with corners within ``bound_deg`` .. 180 - ``bound_deg`` degrees, each
+    quad and triangle once, and no vertex below valence 4.
+
+    Returns
+    -------
+    quads (q', 4), tris (t', 3), pentagons (p, 5) int arrays
+
+    Examples
+    --------
+    A triangle on a square whose two shared corners have five edges each
+    (fans of other triangles around them) becomes one pentagon:
+
+    >>> P = np.array([[0.0, 0, 0], [1, 0, 0], [0.5, 0.8, 0], [0, -1, 0], [1, -1, 0],
+    ...               [-1, 0.5, 0], [-1, -0.5, 0], [2, 0.5, 0], [2, -0.5, 0]])
+    >>> tris = np.array([[0, 1, 2], [0, 2, 5], [0, 5, 6], [0, 6, 3], [1, 4, 8], [1, 8, 7], [1, 7, 2]])
+    >>> q, t, p = merge_pentagons(np.array([[1, 0, 3, 4]]), tris, P, np.tile([0.0, 0, 1], (9, 1)))
+    >>> len(q), len(t), p.tolist()
+    (0, 6, [[1, 2, 0, 3, 4]])
+    """
+    nq = len(P)
+    pentas = []
+    for _ in range(rounds):
+        if len(tris) == 0 or len(quads) == 0:
+            break
+        allp = [quads, tris, *pentas]
+        a = np.concatenate([x.ravel() for x in allp])
+        b = np.concatenate([np.roll(x, -1, axis=1).ravel() for x in allp])
+        und = np.unique(np.minimum(a, b) * nq + np.maximum(a, b))
+        deg = np.bincount(np.r_[und // nq, und % nq], minlength=nq)
+        # directed quad sides, looked up by key
+        qa, qb = quads.ravel(), np.roll(quads, -1, axis=1).ravel()
+        qkey = qa * nq + qb
+        order = np.argsort(qkey)
+        # every triangle side u -> v (third corner w) and the quad holding v -> u
+        u, v = tris.ravel(), np.roll(tris, -1, axis=1).ravel()
+        w = np.roll(tris, -2, axis=1).ravel()
+        rt = np.repeat(np.arange(len(tris)), 3)
+        at = np.clip(np.searchsorted(qkey[order], v * nq + u), 0, len(qkey) - 1)
+        hit = order[at]
+        found = qkey[hit] == v * nq + u
+        rq, j = hit // 4, hit % 4
+        cand = np.flatnonzero(found & (deg[u] >= 5) & (deg[v] >= 5))
+        if len(cand) == 0:
+            break
+        rq, j = rq[cand], j[cand]
+        pent = np.stack([v[cand], w[cand], u[cand], quads[rq, (j + 2) % 4], quads[rq, (j + 3) % 4]], 1)
+        Xp = P[pent]
+        e1 = normalized((np.roll(Xp, -1, axis=1) - Xp).reshape(-1, 3)).reshape(-1, 5, 3)
+        e2 = normalized((np.roll(Xp, 1, axis=1) - Xp).reshape(-1, 3)).reshape(-1, 5, 3)
+        cosang = (e1 * e2).sum(2)
+        good = ((np.cross(e1, e2) * NV[pent]).sum(2) > 0).all(1) & (np.abs(cosang) <= np.cos(np.radians(bound_deg))).all(1)
+        good &= (np.diff(np.sort(pent, axis=1), axis=1) != 0).all(1)
+        cand, rq, pent = cand[good], rq[good], pent[good]
+        # one per triangle and per quad (the best-shaped first), then no vertex below valence 4
+        k = np.argsort(np.abs(cosang[good]).max(1), kind="stable")
+        cand, rq, pent = cand[k], rq[k], pent[k]
+        _, first_t = np.unique(rt[cand], return_index=True)
+        keep = np.zeros(len(cand), bool)
+        keep[first_t] = True
+        _, first_q = np.unique(np.where(keep, rq, -1 - np.arange(len(rq))), return_index=True)
+        keep2 = np.zeros(len(cand), bool)
+        keep2[first_q] = True
+        keep &= keep2
+        uu, vv = u[cand], v[cand]
+        loss = np.bincount(np.r_[uu[keep], vv[keep]], minlength=nq)
+        keep &= (deg[uu] - loss[uu] >= 4) & (deg[vv] - loss[vv] >= 4)
+        if not keep.any():
+            break
+        pentas.append(pent[keep])
+        tmask = np.ones(len(tris), bool)
+        tmask[rt[cand[keep]]] = False
+        qmask = np.ones(len(quads), bool)
+        qmask[rq[keep]] = False
+        tris, quads = tris[tmask], quads[qmask]
+    pent = np.concatenate(pentas) if pentas else np.zeros((0, 5), np.int64)
+    return quads, tris, pent
 
 
 def fine_edge_points(Vf, E, lab, nq):

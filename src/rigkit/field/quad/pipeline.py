@@ -8,7 +8,8 @@ component), ``orientation`` (:mod:`~rigkit.field.quad.orientation`),
 times with the lattice spacing rescaled by ``sqrt(quads / target)`` until
 the count is within ``tolerance``), ``smooth`` (tangential Laplacian steps,
 each projected back onto the input; a step that would fold a quad is not
-taken) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
+taken; if a quad stays folded, ``position``, ``extract`` and ``smooth`` are
+redone at a spacing 1 %, 2 % off, at most :data:`RETRIES` times) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
 
 The lattice spacing ``s`` is the side of the extracted (coarse) quads; the
 final split halves it, so the output's edges are about ``s / 2`` long and a
@@ -38,18 +39,22 @@ from rigkit.field.quad.extract import (
     fine_edge_points,
     first_face,
     lattice_offsets,
+    merge_pentagons,
     pair_triangles,
     vertex_crosses,
 )
 from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
+from rigkit.field.quad.strain import blend_with_field, strain_crosses
 from rigkit.skinning import compute_weights
 
 #: fine vertices per coarse lattice point below which the input is subdivided first
 MIN_FINE_PER_POINT = 6.0
 #: most rounds of :func:`untangle`
 UNTANGLE_ROUNDS = 60
+#: re-extractions at spacings 1 %, 2 % ... off the calibrated one when quads stay folded after untangling
+RETRIES = 4
 
 
 @dataclass(eq=False)
@@ -69,7 +74,7 @@ class QuadResult:
         Lattice spacing of the extraction (output edges are about half of it).
     calibration : list of (spacing, quads)
         Every extraction tried.
-    coarse_quads, coarse_triangles : int
+    coarse_quads, coarse_triangles, coarse_pentagons : int
         The extracted quad-dominant mesh before the split.
     repaired_clusters : int
         Clusters split back by the repair.
@@ -90,6 +95,7 @@ class QuadResult:
     repaired_clusters: int
     subdivided: int
     timings: dict = field(default_factory=dict)
+    coarse_pentagons: int = 0
 
     def mesh(self) -> Mesh:
         """The result as a :class:`~rigkit.core.Mesh`: fan triangles for computation, the quads kept for OBJ output."""
@@ -106,6 +112,7 @@ class QuadResult:
             "calibration": [[float(s), int(c)] for s, c in self.calibration],
             "coarse_quads": self.coarse_quads,
             "coarse_triangles": self.coarse_triangles,
+            "coarse_pentagons": self.coarse_pentagons,
             "repaired_clusters": self.repaired_clusters,
             "subdivided": self.subdivided,
             "timings_s": self.timings,
@@ -307,7 +314,9 @@ def next_spacing(tried: list, target: int) -> float:
     """The next lattice spacing to try, from the ``(spacing, quads)`` pairs tried so far.
 
     Once two tries bracket the target, interpolate log-linearly between the
-    closest bracketing pair; until then scale the last spacing by
+    narrowest bracketing pair (the largest spacing above the target, the
+    smallest wider one below it; a spacing tried already is replaced by the
+    bracket's geometric middle); until then scale the last spacing by
     ``sqrt(quads / target)`` (quads grow as ``1 / spacing^2``).
 
     Examples
@@ -322,12 +331,17 @@ def next_spacing(tried: list, target: int) -> float:
     below = [(si, ci) for si, ci in tried if ci <= target]
     if not above or not below:
         return float(s * np.sqrt(c / target))
-    s0, c0 = min(above, key=lambda t: t[1])
-    s1, c1 = max(below, key=lambda t: t[1])
+    # the narrowest bracket in spacing (counts are not exactly monotonic in the spacing)
+    s0, c0 = max(above)
+    wider = [t for t in below if t[0] > s0]
+    s1, c1 = min(wider) if wider else max(below, key=lambda t: t[1])
     if c0 == c1:  # pragma: no cover - counts equal on both sides cannot happen (c0 > target >= c1)
         return float(np.sqrt(s0 * s1))
     w = (np.log(c0) - np.log(target)) / (np.log(c0) - np.log(c1))
-    return float(np.exp(np.log(s0) + w * (np.log(s1) - np.log(s0))))
+    nxt = float(np.exp(np.log(s0) + w * (np.log(s1) - np.log(s0))))
+    if any(abs(nxt / si - 1) < 1e-9 for si, _ in tried):  # tried already: halve the bracket instead
+        nxt = float(np.sqrt(s0 * s1))
+    return nxt
 
 
 def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source=None,
@@ -383,11 +397,10 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
             Q = smooth_crosses(N, Q, E, A, int(np.ceil((params.orientation_smoothing * s / h) ** 2)))
         levels, parents = build_hierarchy(Level(Vf, N, Q, A, E))
-    best = None
-    calibration = []
-    for step in range(params.calibration_steps):
+
+    def extract_at(s):
         st.start("position")
-        st.report(f"position field {step + 1}: spacing {s:.4g}")
+        st.report(f"position field {len(calibration) + 1}: spacing {s:.4g}")
         O = position_field(levels, parents, s, params.iterations)
         st.stop()
         with st.stage("extract"):
@@ -395,36 +408,68 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             Fq, P, lab, splits = collapse_and_repair(Vf, Ff, FN, O, E, off, s)
             NV, QV = vertex_crosses(lab, len(P), N, Q, A)
             quads, tris = pair_triangles(Fq, P, NV, QV)
-            count = 4 * len(quads) + 3 * len(tris)
+            quads, tris, pentas = merge_pentagons(quads, tris, P, NV)
+            count = 4 * len(quads) + 3 * len(tris) + 5 * len(pentas)
         calibration.append((s, count))
-        err = abs(count / target - 1.0)
-        if best is None or err < best[0]:
-            best = (err, s, quads, tris, P, splits, lab)
-        if err <= params.tolerance:
+        return abs(count / target - 1.0), s, quads, tris, pentas, P, splits, lab
+
+    def split_and_smooth(quads, tris, pentas, P, lab):
+        with st.stage("smooth"):
+            ek, epos = fine_edge_points(Vf, E, lab, len(P))
+            nq = len(P)
+
+            def edge_point(x, y):  # the fine edge point between clusters x and y (a quad's diagonal, a pentagon's seam)
+                return epos[np.clip(np.searchsorted(ek, np.minimum(x, y) * nq + np.maximum(x, y)), 0, len(ek) - 1)]
+
+            tc = Vf[Ff[first_face(tris, Ff, lab)]].mean(axis=1)
+            X, QF = catmull_clark_split([quads, tris, pentas], P, (ek, epos),
+                                        [edge_point(quads[:, 0], quads[:, 2]), tc,
+                                         edge_point(pentas[:, 0], pentas[:, 2])])
+            used, QF = np.unique(QF, return_inverse=True)  # drop clusters left on no face
+            X, QF = X[used], QF.reshape(-1, 4)
+            X = smooth_on_surface(X, QF, V, F, params.smoothing)
+            _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF))
+        return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
+
+    best = None
+    calibration = []
+    for _ in range(params.calibration_steps):
+        tried = extract_at(s)
+        if best is None or tried[0] < best[0]:
+            best = tried
+        if tried[0] <= params.tolerance:
             break
         s = next_spacing(calibration, target)
-    err, s, quads, tris, P, splits, lab = best
-    with st.stage("smooth"):
-        ek, epos = fine_edge_points(Vf, E, lab, len(P))
-        nq = len(P)
-        diag = np.minimum(quads[:, 0], quads[:, 2]) * nq + np.maximum(quads[:, 0], quads[:, 2])
-        qc = epos[np.clip(np.searchsorted(ek, diag), 0, len(ek) - 1)]
-        tc = Vf[Ff[first_face(tris, Ff, lab)]].mean(axis=1)
-        X, QF = catmull_clark_split(quads, tris, P, (ek, epos), (qc, tc))
-        used, QF = np.unique(QF, return_inverse=True)  # drop clusters left on no face
-        X, QF = X[used], QF.reshape(-1, 4)
-        X = smooth_on_surface(X, QF, V, F, params.smoothing)
+    err, s, quads, tris, pentas, P, splits, lab = best
+    X, QF, inverted = split_and_smooth(quads, tris, pentas, P, lab)
+    # a fold the untangling could not undo (thin parts): re-extract at a slightly other spacing
+    for k in range(RETRIES if inverted else 0):
+        tried = extract_at(best[1] * (1.0 + 0.01 * (k // 2 + 1) * (-1) ** k))
+        if tried[0] > max(params.tolerance, err):
+            continue
+        Xr, QFr, inv_r = split_and_smooth(*tried[2:6], tried[7])
+        if inv_r < inverted:
+            err, s, quads, tris, pentas, P, splits, lab = tried
+            X, QF, inverted = Xr, QFr, inv_r
+        if inverted == 0:
+            break
     with st.stage("metrics"):
         stats = quad_stats(X, QF, V, F, raw)
     return QuadResult(V=X, QF=QF, params=params, stats=stats, spacing=s, calibration=calibration,
                       coarse_quads=len(quads), coarse_triangles=len(tris), repaired_clusters=splits,
-                      subdivided=subdivided, timings=st.finish())
+                      subdivided=subdivided, timings=st.finish(), coarse_pentagons=len(pentas))
 
 
 def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning: str = "bbw",
                   field_params: FieldParams | None = None, params: QuadParams | None = None,
-                  field_source=None, skin_result: bool = False, progress: ProgressFn = None) -> RigQuadResult:
+                  field_source=None, skin_result: bool = False, poses=None,
+                  progress: ProgressFn = None) -> RigQuadResult:
     """Rig-guided quad mesh: the field (computed, or given as ``raw``), the quads, optionally their skinning weights.
+
+    With ``poses`` the quads follow, near the joints, the principal stretch
+    directions of the skinned deformation under those poses (deformation-aware
+    alignment, :mod:`rigkit.field.quad.strain`), blended face by face with the
+    rig field by the stretch's confidence (``QuadParams.strain_kappa``).
 
     Parameters
     ----------
@@ -443,6 +488,10 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
         The field file, named in errors.
     skin_result : bool
         Also compute skinning weights on the quad mesh's triangulation.
+    poses : list of (b, 4) float, optional
+        Sample poses (relative bone quaternions, :func:`rigkit.skinning.deform.read_pose`,
+        :func:`rigkit.field.quad.strain.bend_poses`) for the deformation-aware
+        alignment; the strain is that of LBS and DQS with the field's weights.
     progress : callable(str), optional
 
     Returns
@@ -458,13 +507,22 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
             field_res = compute_rig_field(mesh, skeleton, W=W, skinning=skinning, params=field_params,
                                           progress=progress)
             raw = field_res.raw
+    strain_share = None
+    if poses:
+        with st.stage("strain"):
+            params = QuadParams() if params is None else params
+            if W is None:
+                W = field_res.W if field_res is not None else compute_weights(mesh, skeleton, skinning,
+                                                                              progress=progress).W
+            zs = strain_crosses(mesh.V, mesh.F, W, skeleton, poses)
+            raw, strain_share = blend_with_field(mesh.V, mesh.F, raw, zs, params.strain_kappa)
     with st.stage("quad"):
         quad = quad_mesh(mesh, raw, params, field_source=field_source, progress=progress)
     Wq = None
     if skin_result:
         with st.stage("skinning"):
             Wq = compute_weights(quad.mesh(), skeleton, skinning, progress=progress).W
-    return RigQuadResult(quad=quad, field=field_res, W=Wq, timings=st.finish())
+    return RigQuadResult(quad=quad, field=field_res, W=Wq, timings=st.finish(), strain_share=strain_share)
 
 
 @dataclass(eq=False)
@@ -479,13 +537,17 @@ class RigQuadResult:
     W : (k, b) float or None
         Weights of the quad mesh's vertices (``skin_result=True``).
     timings : dict
-        Seconds for ``field``, ``quad``, ``skinning`` and ``total``.
+        Seconds for ``field``, ``strain``, ``quad``, ``skinning`` and ``total``.
+    strain_share : (m,) float or None
+        With sample poses: the principal stretch directions' share of each
+        input face's cross (0 = the rig field alone).
     """
 
     quad: QuadResult
     field: FieldResult | None
     W: np.ndarray | None
     timings: dict
+    strain_share: np.ndarray | None = None
 
     def to_dict(self) -> dict:
         """The quad statistics, the field's singularity count and the timings (``rigkit quad --json``)."""
@@ -496,4 +558,8 @@ class RigQuadResult:
             out["field_time_s"] = self.field.time_field_s
             out["weights_time_s"] = self.field.time_weights_s
         out["pipeline_timings_s"] = self.timings
+        out["alignment"] = "rig field" if self.strain_share is None else "rig field + strain under sample poses"
+        if self.strain_share is not None:
+            out["strain_share_mean"] = float(self.strain_share.mean())
+            out["strain_faces"] = int(np.count_nonzero(self.strain_share > 0.5))
         return out
