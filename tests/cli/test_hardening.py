@@ -99,6 +99,19 @@ def test_output_the_system_refuses_is_one_line(tmp_path):
     assert leftovers(tmp_path) == []  # no stats.json alone, no .part file
 
 
+def _wait_for_sigterm_handler(proc, timeout=60.0):
+    """Wait until ``proc`` catches SIGTERM (Linux: the SigCgt mask in /proc/PID/status), i.e. its OutputSet is open."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        assert proc.poll() is None, proc.stderr.read()
+        status = Path(f"/proc/{proc.pid}/status").read_text()
+        caught = int(next(line.split()[1] for line in status.splitlines() if line.startswith("SigCgt:")), 16)
+        if caught & (1 << (signal.SIGTERM - 1)):
+            return
+        time.sleep(0.05)
+    raise AssertionError("the command never installed its SIGTERM handler")
+
+
 def test_sigterm_leaves_no_output_and_no_temporary(tmp_path):
     data = json.loads(SESSION.read_text())
     stroke = data["operations"][0]["stroke"]
@@ -109,8 +122,7 @@ def test_sigterm_leaves_no_output_and_no_temporary(tmp_path):
     out.mkdir()
     proc = subprocess.Popen([sys.executable, "-m", "rigkit.cli.main", "sketch", str(s), "-o", str(out / "m.glb"),
                              "--json", str(out / "stats.json"), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE, text=True)
-    time.sleep(4.0)  # imported and replaying
-    assert proc.poll() is None, proc.stderr.read()
+    _wait_for_sigterm_handler(proc)  # the OutputSet is open and the replay under way (not a fixed sleep: load varies)
     proc.send_signal(signal.SIGTERM)
     err = proc.communicate(timeout=60)[1]
     assert proc.returncode == 128 + signal.SIGTERM and "Traceback" not in err, err
