@@ -3,7 +3,7 @@
 Usage::
 
     .venv/bin/python bench/skinning.py [--quick] [--data DIR] [--skip-armadillo-bbw] [--armadillo-igl]
-                                       [--blender auto|PYTHON|none] [--converged]
+                                       [--blender auto|PYTHON|none] [--no-converged] [--baseline COMMIT|none]
 
 For each rig it prints vertices, bones, the time of ``heat`` (and of the naive
 heat baseline: the same system, one ``scipy.sparse.linalg.spsolve`` per bone,
@@ -24,16 +24,24 @@ modifier does) by more than 0.1, the median largest weight per vertex (ours
 and Blender's) and the bones that dominate no vertex (ours and Blender's).
 
 ``--quick`` runs the hand and the arm only, ``--rigs armadillo,arm`` the rigs named. BBW on the full armadillo (60k
-tet vertices, about 3 minutes) can be skipped with ``--skip-armadillo-bbw``.
+tet vertices, minutes) can be skipped with ``--skip-armadillo-bbw``.
 libigl's bbw runs on it only with ``--armadillo-igl``: it took 1470 s here
-(our solver 208 s in the same run). ``--converged`` also solves every rig's
-BBW to full convergence (``xtol=0``, ``tol=1e-9``) and prints our default's
-largest weight difference to it.
+(the solver of that time 208 s in the same run).
+
+The previous BBW solver is the baseline measured in the same run: the
+``bbw.py`` of commit ``--baseline`` (default :data:`BASELINE`, the solver
+before the tail truncation), read with ``git show`` into a temporary module
+and run on the same tet mesh and boundary conditions (``--baseline none``
+skips it). Every rig's BBW is also solved to full convergence (``xtol=0``,
+``tol=1e-9``; ``--no-converged`` skips it), and the table gives the largest
+weight difference of ours, of the previous solver and of ``igl.bbw`` to that
+solve, with the active-set steps (all bones) and the KKT residual of ours.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import subprocess
 import sys
@@ -47,6 +55,8 @@ import scipy.sparse.linalg as spla
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
+#: The commit whose BBW solver is the same-run baseline (the per-bone active set without tail truncation).
+BASELINE = "c69862a"
 
 from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
@@ -179,6 +189,24 @@ def compare_heat(W, Wb):
     }
 
 
+def baseline_solver(commit: str):
+    """``bbw_solve`` of ``src/rigkit/skinning/bbw.py`` at ``commit`` (a temporary module), or None."""
+    if commit == "none":
+        return None
+    r = subprocess.run(["git", "-C", str(ROOT), "show", f"{commit}:src/rigkit/skinning/bbw.py"], capture_output=True, text=True)
+    if r.returncode != 0:
+        print(f"no baseline: git show {commit} failed ({r.stderr.strip()[:200]})", flush=True)
+        return None
+    tmp = Path(tempfile.mkdtemp(prefix="rigkit-bench-")) / "bbw_baseline.py"
+    tmp.write_text(r.stdout)
+    spec = importlib.util.spec_from_file_location("bbw_baseline", tmp)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["bbw_baseline"] = mod
+    sys.path.append(str(tmp.parent))  # worker processes get this sys.path and unpickle its functions by module name
+    spec.loader.exec_module(mod)
+    return mod.bbw_solve
+
+
 def fmt(x, spec=".2f"):
     return "—" if x is None else format(x, spec)
 
@@ -192,12 +220,15 @@ def main(argv=None):
     ap.add_argument("--no-igl", action="store_true", help="skip libigl's bbw (the slow baseline)")
     ap.add_argument("--blender", default="auto", metavar="auto|PYTHON|none",
                     help="Blender's bone heat as the peer: a venv made at run time (auto), a Python with bpy, or none")
-    ap.add_argument("--converged", action="store_true", help="also solve BBW to full convergence and compare")
+    ap.add_argument("--no-converged", action="store_true", help="skip the fully converged BBW solve (the accuracy reference)")
+    ap.add_argument("--baseline", default=BASELINE, metavar="COMMIT|none",
+                    help=f"commit whose BBW solver is the same-run baseline (default {BASELINE})")
     ap.add_argument("--rigs", metavar="NAME,...", help=f"only these rigs (of {', '.join(r[0] for r in RIGS)})")
     args = ap.parse_args(argv)
     import igl
 
     bpy_python = blender_python(args.blender)
+    old_solve = baseline_solver(args.baseline)
 
     rigs = RIGS[:2] if args.quick else RIGS
     if args.rigs:
@@ -246,15 +277,24 @@ def main(argv=None):
         row["bbw_pu"] = float(np.abs(Ws.sum(1) - 1).max())
         row["bbw_pu_raw"] = float(np.abs(W[:n].sum(1) - 1).max())
         row["iters"] = int(np.sum(stats["iterations"]))
+        row["kkt"] = max(stats["kkt_residual"])
         row["bbw_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(Ws, 1).tolist()))
-        if args.converged:
+        print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s, {row['iters']} steps", flush=True)
+        if old_solve is not None:
+            t0 = time.perf_counter()
+            Wo, so = old_solve(TV, TT, b, bc)
+            row["old"] = time.perf_counter() - t0
+            row["old_iters"] = int(np.sum(so["iterations"]))
+            print(f"[{name}] previous solver {row['old']:.2f}s, {row['old_iters']} steps", flush=True)
+        if not args.no_converged:
             t0 = time.perf_counter()
             Wc, _ = bbw_solve(TV, TT, b, bc, xtol=0.0, tol=1e-9)
             row["converged_s"] = time.perf_counter() - t0
             row["diff_converged"] = float(np.abs(W - Wc).max())
+            if old_solve is not None:
+                row["old_diff_converged"] = float(np.abs(Wo - Wc).max())
         if ref:
             row["bbw_agree"] = float((np.argmax(R, 1) == np.argmax(Ws, 1)).mean())
-        print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s", flush=True)
         if not args.no_igl and (name != "armadillo" or args.armadillo_igl):
             t0 = time.perf_counter()
             Wi = np.asarray(igl.bbw(TV, TT, b, bc))
@@ -266,6 +306,8 @@ def main(argv=None):
             row["igl_pu"] = float(np.abs(Wi[:n].sum(1) - 1).max())  # surface vertices, as returned
             row["igl_pu_all"] = float(np.abs(Wi.sum(1) - 1).max())  # all tet vertices
             row["igl_range"] = (float(Wi.min()), float(Wi.max()))
+            if not args.no_converged:
+                row["igl_diff_converged"] = float(np.abs(Wi - Wc).max())
             print(f"[{name}] igl.bbw {row['igl']:.2f}s speed-up {row['speedup']:.1f}x", flush=True)
         rows.append(row)
 
@@ -280,6 +322,19 @@ def main(argv=None):
             f"{r['heat_naive'] / r['heat']:.1f}x | {tet} | {fmt(r.get('bbw_solve'))} | {fmt(r.get('igl'))} | "
             f"{fmt(r.get('speedup'), '.1f') + 'x' if 'speedup' in r else '—'} | {fmt(r.get('diff_raw'), '.1e')} | {pu} |"
         )
+    print()
+    print("| rig | tet verts | bbw solve s (steps) | previous solver s (steps) | speed-up | igl.bbw s | speed-up | "
+          "max abs(W - W_converged): ours / previous / igl | KKT residual (ours) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        if "bbw_solve" not in r:
+            continue
+        old = f"{r['old']:.1f} ({r['old_iters']})" if "old" in r else "—"
+        up = f"{r['old'] / r['bbw_solve']:.2f}x" if "old" in r else "—"
+        iup = f"{r['speedup']:.1f}x" if "speedup" in r else "—"
+        dc = " / ".join(fmt(r.get(k), ".1e") for k in ("diff_converged", "old_diff_converged", "igl_diff_converged"))
+        print(f"| {r['rig']} | {r['tet_n']} | {r['bbw_solve']:.1f} ({r['iters']}) | {old} | {up} | {fmt(r.get('igl'), '.1f')} | "
+              f"{iup} | {dc} | {r['kkt']:.1e} |")
     print()
     for r in rows:
         extra = []
@@ -298,7 +353,7 @@ def main(argv=None):
             extra.append(f"active-set steps (all bones) {r['iters']}")
             extra.append(f"bbw bones dominating nowhere: {', '.join(map(str, r['bbw_nodom'])) or 'none'}")
         if "diff_converged" in r:
-            extra.append(f"max diff to the fully converged solve {r['diff_converged']:.1e} (that solve {r['converged_s']:.1f} s)")
+            extra.append(f"the fully converged solve took {r['converged_s']:.1f} s")
         if "heat_far_ref" in r:
             extra.append(f"heat vertices > 0.1 from the shipped weights {100 * r['heat_far_ref']:.1f} %")
         if "bl_far_ref" in r:

@@ -130,3 +130,22 @@ def test_skeleton_entirely_outside_is_an_input_error():
     sk = Skeleton([[3.0, 0, 0], [4.0, 0, 0]], [[0, 1]])
     with pytest.raises(InputError, match="no bone of the skeleton lies inside"):
         bbw_weights(mesh, sk)
+
+
+def test_tail_truncation_keeps_the_fully_converged_weights(small_arm):
+    """Fixing the near-zero tail of the free weights only shrinks the systems: the KKT test still decides the end."""
+    mesh, sk = small_arm
+    TV, TT, b, bc, _ = tetrahedralize_with_bones(mesh, sk)
+    W0, s0 = bbw_solve(TV, TT, b, bc, xtol=0.0, tail=0.0, workers=1)
+    W1, s1 = bbw_solve(TV, TT, b, bc, xtol=0.0, tail=1e-4, workers=1)  # a tail 100x the default
+    assert s0["converged"] and s1["converged"]
+    assert np.abs(W1 - W0).max() < 1e-5
+
+
+def test_kkt_residual_measures_how_far_from_optimal(small_arm):
+    mesh, sk = small_arm
+    TV, TT, b, bc, _ = tetrahedralize_with_bones(mesh, sk)
+    W, s = bbw_solve(TV, TT, b, bc, xtol=0.0, workers=1)
+    assert len(s["kkt_residual"]) == sk.n_bones and max(s["kkt_residual"]) < 1e-5
+    _, s2 = bbw_solve(TV, TT, b, bc, xtol=0.0, max_iter=1, workers=1)  # one step: not optimal yet
+    assert not s2["converged"] and max(s2["kkt_residual"]) > 100 * max(s["kkt_residual"])

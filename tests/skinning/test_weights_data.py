@@ -1,10 +1,10 @@
 """Both weight methods on the shared rigs: partition of unity, bounds, dominance, reference agreement.
 
 Bone heat runs on every rig at full size (the armadillo included). BBW runs
-at full size on the hand and the arm; the elephant and cheburashka are
-checked on decimated copies to keep the suite fast, and the full-size runs of
-those (and of the armadillo) are in ``bench/skinning.py`` and behind
-``RIGKIT_SLOW=1``.
+at full size on the hand, the arm and the elephant; cheburashka is checked on
+a decimated copy to keep the suite fast (the elephant on one too), and the
+full-size runs of cheburashka and the armadillo are in ``bench/skinning.py``
+and behind ``RIGKIT_SLOW=1``.
 """
 
 from __future__ import annotations
@@ -120,9 +120,9 @@ def bbw(data_dir, name, decimate_to=None):
     return _bbw[key]
 
 
-BBW_CASES = [("hand", None), ("arm", None), ("cheburashka", 3000), ("elephant", 3000)]
+BBW_CASES = [("hand", None), ("arm", None), ("cheburashka", 3000), ("elephant", 3000), ("elephant", None)]
 if SLOW:
-    BBW_CASES += [("cheburashka", None), ("elephant", None), ("armadillo", None)]
+    BBW_CASES += [("cheburashka", None), ("armadillo", None)]
 
 
 @pytest.mark.parametrize("name,dec", BBW_CASES)
@@ -136,6 +136,15 @@ def test_bbw_partition_of_unity_and_bounds(data_dir, name, dec):
 @pytest.mark.parametrize("name,dec", [c for c in BBW_CASES if c[0] != "elephant"])
 def test_bbw_every_bone_dominates_somewhere(data_dir, name, dec):
     _, _, r = bbw(data_dir, name, dec)
+    assert nondominant(r.W) == []
+
+
+@pytest.mark.xfail(strict=True, reason="not met: with BBW the elephant's spine bones 0, 1, 3 dominate nowhere, "
+                   "as with igl.bbw on the same tet mesh (docs/skinning.md)")
+def test_bbw_elephant_every_bone_dominates_somewhere(data_dir):
+    """Full size (about 10 s): the decimated copy above is a different rig for this question (its
+    bones 2 and 17 dominate nowhere). Strict, so that a fix shows here."""
+    _, _, r = bbw(data_dir, "elephant")
     assert nondominant(r.W) == []
 
 

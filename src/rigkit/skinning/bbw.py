@@ -16,7 +16,9 @@ the free block gives the unconstrained biharmonic weights of all bones at
 once; the bounds are then enforced per bone by a primal-dual active-set
 method started from that solution, whose systems are factorised with CHOLMOD,
 the bones spread over worker processes. It agrees with ``igl.bbw`` to within
-4e-4 on the shared rigs and is 4-14x faster (see ``bench/skinning.py``).
+4e-4 on the shared rigs and is 4-17x faster (see ``bench/skinning.py``);
+free weights below 1e-6 are fixed at 0 while a bone still iterates (the
+KKT test still decides the end), which halves the systems.
 
 Neither solver's rows sum to 1 (per-bone BBW is not a partition of unity):
 step 5 is a rescaling, and ``SkinningResult.raw_partition_error`` reports how
@@ -333,7 +335,13 @@ class _Reduced:
         return solve
 
 
-def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, xtol=0.0):
+#: Free variables whose value lies in [lo - tol, lo + TAIL) are fixed at ``lo`` for the next
+#: active-set step (see :func:`_box_qp_active_set`).
+TAIL = 1e-6
+
+
+def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=1.0, tol=1e-7, max_iter=400, xtol=0.0,
+                       tail=TAIL):
     """min 1/2 x^T Q x - f^T x, lo <= x <= hi, by a primal-dual active set method.
 
     Starts from ``x0`` (the unconstrained minimiser): variables outside the
@@ -352,6 +360,16 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     not a safe stop instead: Q is ill-conditioned, and on cheburashka a
     diagonal-scaled multiplier of 8e-5 still hid a weight change of 0.8.
 
+    ``tail`` (if positive) shrinks the systems: while the method still
+    iterates, free variables within ``tail`` above ``lo`` (and not more than
+    ``tol`` below it) are fixed at ``lo`` too, each at most once: a variable
+    the multiplier test releases is never tail-fixed again, so the method
+    still ends only at a point that passes the full KKT test above. Half of
+    a bone's free variables are such a tail (the biharmonic weights decay to
+    0 quadratically at the contact boundary): on the armadillo's bone 0 the
+    mean free block went from 25k to 12.5k variables for the same 47 steps,
+    and the result moved by 1.5e-7.
+
     Measured and rejected: a first phase at a looser tolerance (more steps:
     its too-large contact set can only shrink by the two-ring band where
     multipliers are non-zero per step, whereas bound violations are fixed
@@ -368,6 +386,7 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
     dg = Q.diagonal()
     Alo, Ahi = x0 < lo, x0 > hi
     x = x0
+    released = np.zeros(len(f), bool)  # ever released by the multiplier test: never tail-fixed
     seen: set = set()
     prev, still = None, 0
     for total in range(1, max_iter + 1):
@@ -402,6 +421,9 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
                 rel_lo &= worst >= cut
                 rel_hi &= worst >= cut
         seen.add(key)
+        released |= rel_lo
+        if tail > 0:
+            add_lo |= ~fixed & (x < lo + tail) & ~released
         Alo = (Alo & ~rel_lo) | add_lo
         Ahi = (Ahi & ~rel_hi) | add_hi
     return np.clip(x, lo, hi), max_iter, False
@@ -443,6 +465,7 @@ def bbw_solve(
     tol: float = 1e-7,
     xtol: float = 1e-5,
     max_iter: int = 400,
+    tail: float = TAIL,
     workers: int | None = None,
     progress=None,
 ):
@@ -465,6 +488,10 @@ def bbw_solve(
         less than this (see :func:`_box_qp_active_set`); 0 disables.
     max_iter : int
         Active-set iterations per weight function.
+    tail : float
+        Free weights below this are fixed at 0 while the active set still
+        changes, once per variable (see :func:`_box_qp_active_set`); 0
+        disables.
     workers : int, optional
         Processes solving bones concurrently (default: one per CPU this
         process may use, once there are ``PARALLEL_MIN_FREE`` free
@@ -475,8 +502,11 @@ def bbw_solve(
     W : (N, m) float array
         Weights in [0, 1] (not yet row-normalised).
     stats : dict
-        ``iterations`` per weight, ``converged``, and stage times
-        ``operators``, ``unconstrained``, ``bounds``.
+        ``iterations`` per weight, ``converged``, ``kkt_residual`` per weight
+        (the largest diagonal-scaled violation of the optimality conditions
+        at the returned weights: gradient on free variables, wrong-sign
+        multipliers at the bounds), and stage times ``operators``,
+        ``unconstrained``, ``bounds``.
     """
     st = Stages(progress)
     st.start("operators")
@@ -500,13 +530,26 @@ def bbw_solve(
     # (correlation 0.89 on the hand).
     todo = sorted(np.flatnonzero(~inside).tolist(), key=lambda j: -int((X0[:, j] > 1e-3).sum()))
     out = {j: (X0[:, j], 0, True) for j in np.flatnonzero(inside).tolist()}
-    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter), workers, st.report))
+    out.update(_solve_bounds(red, Fr, X0, todo, dict(tol=tol, xtol=xtol, max_iter=max_iter, tail=tail), workers, st.report))
     for j, (x, _, _) in out.items():
         W[free, j] = x
     iters = [int(out[j][1]) for j in range(m)]
     ok = [bool(out[j][2]) for j in range(m)]
+    kkt = _kkt_residual(red.Q, Fr, W[free])
     timings = st.finish()
-    return W, {"iterations": iters, "converged": all(ok), **timings}
+    return W, {"iterations": iters, "converged": all(ok), "kkt_residual": kkt, **timings}
+
+
+def _kkt_residual(Q, F, X, lo=0.0, hi=1.0):
+    """Per column, the largest violation of the box-QP optimality conditions at ``X`` (clipped to the box).
+
+    The gradient ``Q x - f`` scaled by ``diag(Q)`` must vanish on free
+    variables, be >= 0 at ``lo`` and <= 0 at ``hi``; this is the measure the
+    active-set test uses (``tol``), over all variables at once.
+    """
+    G = (Q @ X - F) / Q.diagonal()[:, None]
+    G = np.where(X <= lo, np.minimum(G, 0.0), np.where(X >= hi, np.maximum(G, 0.0), G))
+    return [float(v) for v in np.abs(G).max(axis=0)] if X.size else [0.0] * X.shape[1]
 
 
 def bbw_weights(
@@ -605,6 +648,7 @@ def bbw_weights(
         "tets": int(TT.shape[0]),
         "constrained_vertices": int(len(b)),
         "iterations": stats["iterations"],
+        "kkt_residual": max(stats["kkt_residual"], default=0.0),
     }
     return SkinningResult(W=Ws, method="bbw", unreached_vertices=0, rigid_islands=n_islands,
                           island_vertices=int(island.sum()), raw_partition_error=raw, warnings=warnings,
