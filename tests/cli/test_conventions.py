@@ -79,7 +79,7 @@ def test_skinning_means_the_weights_method_in_every_command():
         assert tuple(action.choices) == METHODS, name  # the library's names
     skin = _flags(cmds["skin"])
     assert skin["--method"] is skin["--skinning"]  # the old name, still accepted
-    assert set(skin["--deformer"].choices) == set(DEFORMERS) and skin["--deformer"].default == "dqs"
+    assert set(skin["--deformer"].choices) == set(DEFORMERS) and skin["--deformer"].default == "lbs"  # what GLB players play
     base = ["skin", "m.obj", "r.tgf", "-o", "x.glb"]
     parser = rigkit_parser()
     assert parser.parse_args(base + ["--method", "heat"]).method == "heat"

@@ -32,8 +32,9 @@ def register(sub):
     p.add_argument("--weights-out", metavar="W.dmat", help="also write the weights as DMAT")
     p.add_argument("--pose", metavar="POSE.dmat", help="per-bone quaternions (x y z w), libigl layout")
     p.add_argument("--posed-out", metavar="POSED.obj", help="write the posed mesh (needs --pose)")
-    p.add_argument("--deformer", choices=("lbs", "dqs"), default="dqs",
-                   help="posing: linear blend or dual quaternion skinning (default: dqs)")
+    p.add_argument("--deformer", choices=("lbs", "dqs"), default="lbs",
+                   help="posing: linear blend (default: what glTF players such as Blender and three.js play with "
+                        "the GLB) or dual quaternion skinning")
     p.add_argument("--png", metavar="FIG.png", help="figure: mesh coloured by dominant bone, skeleton over it")
     p.add_argument("--bone", type=int, help="in the figure, show this bone's weight instead")
     p.add_argument("--json", metavar="STATS.json", help="write statistics")
