@@ -108,6 +108,8 @@ def _ellipse(cx, cy, rx, ry, n=120):
 def _check_state(st, posed=False):
     optional = {"notice"} | ({"posed_position"} if not posed else set())  # notice: only where an import changed the rig
     assert set(STATE_FIELDS) - optional <= set(st) <= set(STATE_FIELDS) - ({"posed_position"} if not posed else set())
+    # the page's merge preview snaps within the session's radius: 25 reference px on the 800 x 600 canvas (400 px per unit)
+    assert st["merge_snap"] == 25 / 400
     if st["mesh"] is None:
         assert st["skeleton"] is None and st["skin"] is None and st["parts"] == [] and st["pose"] is None
         return

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+from functools import partial
 
 import numpy as np
 import pytest
@@ -13,7 +14,7 @@ from rigkit.core.mesh import Mesh
 from rigkit.core.transforms import matrix_to_quat
 from rigkit.io.gltf import read_glb, skeleton_from_glb
 from rigkit.sketch.model import RiggedModel
-from rigkit.sketch.part import Canvas, view_rotation
+from rigkit.sketch.part import Canvas, SketchParams, view_rotation
 from rigkit.web.protocol import PageView, view
 from rigkit.web.studio import Studio
 from tests.conftest import EXAMPLES
@@ -249,3 +250,10 @@ def test_a_large_obj_import_saves_and_loads_back(live_server, data_dir):
     for key in ("position", "index"):
         assert back["mesh"][key] == st["mesh"][key]
     assert back["skin"] == st["skin"] and back["skeleton"] == st["skeleton"]
+
+
+def test_the_merge_preview_radius_is_the_sessions_setting():
+    """The page's merge preview snaps where the library will: state.merge_snap follows SketchParams.merge_snap_px."""
+    wide = Studio(model_factory=partial(RiggedModel, params=SketchParams(merge_snap_px=50.0)))
+    assert wide.state()["merge_snap"] == 50.0 / 400  # 50 reference px on the 800 x 600 canvas: 400 px per world unit
+    assert Studio().state()["merge_snap"] == 25.0 / 400

@@ -11,7 +11,7 @@
  * The model's state, as every change answers it (docs/web-api.md, "The state").
  * @typedef {{rev: number, op_ms: number, can_undo: boolean, can_redo: boolean, mesh: MeshState | null,
  *   skeleton: SkeletonState | null, skin: SkinState | null, parts: PartState[], pose: number[][] | null,
- *   keys: number[], posed_position?: string, notice?: string}} State
+ *   keys: number[], merge_snap: number, posed_position?: string, notice?: string}} State
  */
 /** @typedef {{canvas: number[], quat: number[], target: number[], scale: number}} View */
 /** An operation of POST /api/op: `{op, ...fields}`. @typedef {{op: string} & Record<string, unknown>} OpRequest */

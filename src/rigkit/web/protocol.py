@@ -544,6 +544,7 @@ STATE_FIELDS = {
     "parts": "list of objects: one per part",
     "pose": "list of [x, y, z, w] per bone, or null",
     "keys": "list of the keyframes' times in seconds, sorted",
+    "merge_snap": "float: world units within which a merge snaps to an existing joint (the session's SketchParams.merge_snap_px)",
     "posed_position": "base64 Float32Array (n, 3): LBS-posed positions (only with ?posed=1)",
     "notice": "str: what an import changed in the rig (skeleton pieces joined, point handles dropped; only in an import's answer, when it changed something)",
 }
@@ -627,6 +628,7 @@ def encode_state(model, rev: int, op_ms: float = 0.0, posed: bool = False) -> di
         "parts": [],
         "pose": None,
         "keys": [float(t) for t in m.keys],
+        "merge_snap": float(m.params.merge_snap_px * m.canvas.px_scale / m.canvas.S),
     }
     if not parts:
         return out

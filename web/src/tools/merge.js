@@ -1,13 +1,13 @@
 // @ts-check
 // Merge: drag a part onto another and drop it where it should attach. While dragging, the green ring shows where:
 // the point of the other parts' skeleton nearest to one of the dragged part's joints (on a bone, or on a joint when
-// one is within MERGE_SNAP_WORLD). Release sends the drop (the offset and the view); the library attaches there,
+// one is within the session's snap radius, state.merge_snap). Release sends the drop (the offset and the view); the library attaches there,
 // splitting the target bone at the drop point or snapping to the near joint.
 import * as THREE from 'three';
 
 /**
- * World units within which the drop snaps to an existing joint: the library's default SketchParams.merge_snap_px
- * (25 reference pixels) on its 800 x 600 canvas (400 pixels per world unit), so the preview snaps where it will.
+ * World units within which the drop snaps to an existing joint when the state does not say (`state.merge_snap`,
+ * the session's SketchParams.merge_snap_px): the library's default, 25 reference pixels on its 800 x 600 canvas.
  */
 export const MERGE_SNAP_WORLD = 25 / 400;
 /** screen pixels within which a dragged joint must come to another part's skeleton to attach there */
@@ -75,7 +75,7 @@ export function mergeTool() {
           const d = Math.hypot(S[h][0] + u * (S[t][0] - S[h][0]) - S[j][0], S[h][1] + u * (S[t][1] - S[h][1]) - S[j][1]);
           if (d >= best.d) return;
           const dh = Math.hypot(S[h][0] - S[j][0], S[h][1] - S[j][1]), dt = Math.hypot(S[t][0] - S[j][0], S[t][1] - S[j][1]);
-          const snapPx = MERGE_SNAP_WORLD * scene.baseScale * scene.camera.zoom;
+          const snapPx = (rig.state?.merge_snap ?? MERGE_SNAP_WORLD) * scene.baseScale * scene.camera.zoom;
           const near = Math.min(dh, dt) <= snapPx ? (dh <= dt ? h : t) : null;
           best = { d, target: rig.jointPart(h), joint: near, point: near !== null ? P[near].clone() : P[h].clone().lerp(P[t], u) };
         });
