@@ -302,8 +302,8 @@ class _Reduced:
         # Lower triangle in permuted numbering, sorted by (column, row).
         C = sp.tril(self.Q[perm][:, perm], format="csc")
         C.sort_indices()
+        self._indptr = C.indptr.astype(np.int64)
         self._rows = C.indices.astype(np.int64)
-        self._cols = np.repeat(np.arange(n), np.diff(C.indptr))
         self._vals = C.data
 
     def factor(self, idx: np.ndarray):
@@ -316,12 +316,16 @@ class _Reduced:
         keep = np.zeros(n, bool)
         keep[self.rank[idx]] = True
         new = np.cumsum(keep) - 1  # permuted index -> position in the subsystem
-        e = keep[self._rows] & keep[self._cols]
+        # Only the kept columns' entries are read (a free block is a fifth to a
+        # half of the matrix): then the rows are filtered.
+        e, cols = _csc_column_entries(self._indptr, np.flatnonzero(keep))
+        r = self._rows[e]
+        ok = keep[r]
+        e, cols = e[ok], cols[ok]
         k = int(keep.sum())
-        cols = new[self._cols[e]]
         indptr = np.zeros(k + 1, np.int64)
         np.cumsum(np.bincount(cols, minlength=k), out=indptr[1:])
-        Qp = sp.csc_matrix((self._vals[e], new[self._rows[e]], indptr), shape=(k, k))
+        Qp = sp.csc_matrix((self._vals[e], new[r[ok]], indptr), shape=(k, k))
         fac = analyze(Qp, ordering_method="natural")
         fac.cholesky_inplace(Qp)
         # Subsystem position p holds original index perm[sorted ranks][p].
@@ -333,6 +337,21 @@ class _Reduced:
             return fac(r[order])[inv]
 
         return solve
+
+
+def _csc_column_entries(indptr: np.ndarray, cols: np.ndarray):
+    """Positions of the entries of the CSC columns ``cols`` (in order), and each one's index in ``cols``."""
+    lengths = indptr[cols + 1] - indptr[cols]
+    which = np.repeat(np.arange(len(cols)), lengths)
+    starts = np.repeat(indptr[cols] - np.cumsum(lengths) + lengths, lengths)
+    return starts + np.arange(len(which)), which
+
+
+def _fixed_product(Q: sp.csc_matrix, x: np.ndarray) -> np.ndarray:
+    """``Q @ x`` reading only the columns where ``x`` is non-zero (the variables fixed at a non-zero bound)."""
+    nz = np.flatnonzero(x)
+    e, which = _csc_column_entries(Q.indptr, nz)
+    return np.bincount(Q.indices[e], weights=Q.data[e] * x[nz][which], minlength=Q.shape[0])
 
 
 #: Free variables whose value lies in [lo - tol, lo + TAIL) are fixed at ``lo`` for the next
@@ -394,7 +413,7 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
         I = np.flatnonzero(~fixed)
         x = np.where(Alo, lo, np.where(Ahi, hi, 0.0))
         if I.size:
-            x[I] = red.factor(I)(f[I] - (Q @ x)[I])
+            x[I] = red.factor(I)(f[I] - _fixed_product(Q, x)[I])
         g = (Q @ x - f) / dg
         add_lo = ~fixed & (x < lo - tol)
         add_hi = ~fixed & (x > hi + tol)
