@@ -369,7 +369,8 @@ await step('restore', async () => { // the server forgets this browser (expiry, 
   }, null, { timeout: 30000 });
   await ctx.clearCookies();
   await page.reload();
-  await page.waitForFunction(() => /restored|ready|failed|could not/.test(document.getElementById('status').textContent), null, { timeout: 60000 });
+  // not 'ready': the page says it before the restore begins (a race that failed under load)
+  await page.waitForFunction(() => /restored|failed|could not/.test(document.getElementById('status').textContent), null, { timeout: 60000 });
   const status = await H(() => document.getElementById('status').textContent);
   if (!status.includes('restored')) throw new Error(status);
   return { status, before: m0, after: await apiModel() };
