@@ -35,7 +35,7 @@ from rigkit.core.transforms import quat_normalize
 from rigkit.io.gltf import write_glb
 from rigkit.io.meshes import write_mesh
 from rigkit.skinning.deform import dqs, forward_kinematics, lbs, posed_joints
-from rigkit.sketch.animation import carry, check_time, hemisphere_continuous, pose_at
+from rigkit.sketch.animation import IDENTITY, carry, check_time, hemisphere_continuous, pose_at
 from rigkit.sketch.build import build_part, import_rig_arrays, import_rig_part
 from rigkit.sketch.cut import cut_part, cutting_plane, rest_plane
 from rigkit.sketch.merge import merge_parts
@@ -322,7 +322,7 @@ class RiggedModel:
         Q = self.current_pose()
         for i, p in enumerate(self.parts):
             Qi = Q[off[i] : off[i + 1]]
-            if np.array_equal(Qi, np.tile([0.0, 0.0, 0.0, 1.0], (len(Qi), 1))):
+            if (Qi == IDENTITY).all():  # unposed: the stroke is in rest space already
                 res = cut_part(p, plane, self.params)
             else:  # drawn over the posed part: cut in the rest space of the bone it crosses
                 Rb, Tb = forward_kinematics(p.skeleton, Qi)
@@ -379,16 +379,7 @@ class RiggedModel:
         j = self._part_index(target, "merge target")
         if i == j:
             raise InputError("cannot merge a part with itself", "merge")
-        shift = np.zeros(3)
-        if offset is not None:
-            try:
-                off = np.asarray(offset, dtype=np.float64).reshape(-1)
-            except (TypeError, ValueError):
-                raise InputError("offset must be [dx, dy] canvas pixels", "merge offset") from None
-            if off.size != 2 or not np.isfinite(off).all():
-                raise InputError("offset must be [dx, dy] canvas pixels", "merge offset")
-            R = view_rotation(view, "merge view")
-            shift = R @ np.array([off[0], -off[1], 0.0]) / self.canvas.S
+        shift = np.zeros(3) if offset is None else self._canvas_shift(offset, view, "merge")
         if snap is not None and not isinstance(snap, dict):
             raise InputError("snap must be an object like {\"joint\": 0, \"target_joint\": 3}", "merge snap")
         radius = self.params.merge_snap_px * self.canvas.px_scale / self.canvas.S
@@ -423,7 +414,7 @@ class RiggedModel:
         Q = self.current_pose()
         A, B = self.parts[j], self.parts[i]
         QA = Q[off[j] : off[j + 1]]
-        if np.array_equal(QA, np.tile([0.0, 0.0, 0.0, 1.0], (len(QA), 1))):
+        if (QA == IDENTITY).all():
             return moved_part(B, shift)
         RA, TA = forward_kinematics(A.skeleton, QA)
         JA = posed_joints(A.skeleton, RA, TA)
@@ -515,15 +506,16 @@ class RiggedModel:
         src = np.concatenate([np.arange(off[i]), np.arange(off[i + 1], off[-1])])
         self._commit({"op": "delete_part", "part": i}, parts, seconds=time.perf_counter() - t, src=src)
 
-    def _canvas_shift(self, offset, view, source) -> np.ndarray:
-        """World translation of ``[dx, dy]`` canvas pixels in ``view``."""
+    def _canvas_shift(self, offset, view, op: str) -> np.ndarray:
+        """World translation of ``[dx, dy]`` canvas pixels in ``view`` (errors name ``op``'s offset or view)."""
+        source = f"{op} offset"
         try:
             off = np.asarray(offset, dtype=np.float64).reshape(-1)
         except (TypeError, ValueError):
             raise InputError("offset must be [dx, dy] canvas pixels", source) from None
         if off.size != 2 or not np.isfinite(off).all() or np.abs(off).max() > 1e6:
             raise InputError("offset must be [dx, dy] finite canvas pixels", source)
-        R = view_rotation(view, f"{source} view")
+        R = view_rotation(view, f"{op} view")
         return R @ np.array([off[0], -off[1], 0.0]) / self.canvas.S
 
     def duplicate_part(self, part: int, offset=None, view=None) -> int:
@@ -534,7 +526,7 @@ class RiggedModel:
         t = time.perf_counter()
         i = self._part_index(part, "duplicate_part")
         p = self.parts[i]
-        shift = np.zeros(3) if offset is None else self._canvas_shift(offset, view, "duplicate_part offset")
+        shift = np.zeros(3) if offset is None else self._canvas_shift(offset, view, "duplicate_part")
         copy = moved_part(p, shift)
         op = {"op": "duplicate_part", "part": i}
         if offset is not None:
