@@ -75,27 +75,33 @@ def sleep_then_return(shared, k):
     return k
 
 
-def test_ctrl_c_stops_the_workers_at_once(tmp_path):
-    import signal
+def _start_sleepers(tmp_path, catch_interrupt: bool):
+    """A Python process mapping 60 s sleeps over two workers; returned once it has printed 'started'."""
     import subprocess
     import sys
-    import time
     from pathlib import Path
 
+    call = "process_map(sleep_then_return, 60, range(4), workers=2)\n"
+    if catch_interrupt:
+        call = "try:\n    " + call + "except KeyboardInterrupt:\n    print('interrupted', flush=True)\n"
     script = tmp_path / "run.py"
     script.write_text(
         "import sys\n"
         f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
         f"from test_parallel import {sleep_then_return.__name__}\n"
         "from rigkit.core.parallel import process_map\n"
-        "print('started', flush=True)\n"
-        "try:\n"
-        "    process_map(sleep_then_return, 60, range(4), workers=2)\n"
-        "except KeyboardInterrupt:\n"
-        "    print('interrupted', flush=True)\n"
+        "print('started', flush=True)\n" + call
     )
     p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert p.stdout.readline().strip() == "started"
+    return p
+
+
+def test_ctrl_c_stops_the_workers_at_once(tmp_path):
+    import signal
+    import time
+
+    p = _start_sleepers(tmp_path, catch_interrupt=True)
     time.sleep(1.5)  # workers are up and sleeping
     t = time.perf_counter()
     p.send_signal(signal.SIGINT)
@@ -152,22 +158,9 @@ def test_killing_the_parent_ends_its_workers_at_once(tmp_path, signame):
     """Before: the workers finished their item (here 60 s of sleep; tens of seconds of BBW) and then
     printed a BrokenPipe traceback. Now they die with the parent, quietly."""
     import signal
-    import subprocess
-    import sys
     import time
-    from pathlib import Path
 
-    script = tmp_path / "run.py"
-    script.write_text(
-        "import sys\n"
-        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
-        f"from test_parallel import {sleep_then_return.__name__}\n"
-        "from rigkit.core.parallel import process_map\n"
-        "print('started', flush=True)\n"
-        "process_map(sleep_then_return, 60, range(4), workers=2)\n"
-    )
-    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "started"
+    p = _start_sleepers(tmp_path, catch_interrupt=False)
     deadline = time.monotonic() + 20
     while len(_children(p.pid)) < 2 and time.monotonic() < deadline:
         time.sleep(0.1)
