@@ -39,7 +39,7 @@ from rigkit.web.protocol import (
 
 
 def _import_notice(operations: list) -> str:
-    """One sentence on what importing changed in the skeleton (``""`` when nothing), from the ops' stats."""
+    """One sentence on what importing changed in the skeleton (``""`` when nothing), from the ops' timing records."""
     pieces = sum(op.get("connecting_bones", 0) for op in operations)
     dropped = sum(op.get("dropped_joints", 0) for op in operations)
     said = []
@@ -260,7 +260,7 @@ class Studio:
                     f"this import's session file would be {size / 1e6:.1f} MB, more than the {self.max_session_bytes / 1e6:.1f} MB "
                     "the studio loads back (max_upload); import a smaller mesh", "import")
         state = self._replace(new)
-        notice = _import_notice(new.stats()["operations"])
+        notice = _import_notice(new.timings)  # the ops' records (stats() would also measure the whole mesh)
         if notice:
             state["notice"] = notice
         return state
