@@ -23,7 +23,12 @@ import sys
 import threading
 
 #: Environment for workers: one thread each, so that workers do not oversubscribe the cores.
-_SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+#: ``OMP_THREAD_LIMIT`` is needed besides ``OMP_NUM_THREADS``: Debian's CHOLMOD (SuiteSparse 5)
+#: opens its OpenMP regions with a compiled-in ``num_threads(4)`` clause, which overrides
+#: ``OMP_NUM_THREADS``; each supernode then wakes four threads on futexes. On the armadillo's
+#: BBW that was 35 % of a worker's time (``perf``); with the limit one bone's active-set solve
+#: took 2.6 s instead of 7.6 s.
+_SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OMP_THREAD_LIMIT", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
 
 #: Environment variable that caps the worker processes of :func:`process_map` (``rigkit batch`` sets it
