@@ -55,9 +55,14 @@ import scipy.sparse.linalg as spla
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
-#: The commit whose BBW solver is the same-run baseline (the per-bone active set without tail truncation).
-BASELINE = "c69862a"
+#: The commit whose BBW solver is the same-run baseline (the solver before the worker environment and
+#: ordering changes of issue 16's last round).
+BASELINE = "368666c"
+#: The worker environment of that baseline (rigkit.core.parallel before 69e4812), set while it runs:
+#: OpenMP capped only by OMP_NUM_THREADS, glibc's default malloc.
+BASELINE_ENV = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
+from rigkit.core import parallel  # noqa: E402
 from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
 from rigkit.skinning.bbw import bbw_solve, tetrahedralize_with_bones  # noqa: E402
@@ -281,9 +286,14 @@ def main(argv=None):
         row["bbw_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(Ws, 1).tolist()))
         print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s, {row['iters']} steps", flush=True)
         if old_solve is not None:
-            t0 = time.perf_counter()
-            Wo, so = old_solve(TV, TT, b, bc)
-            row["old"] = time.perf_counter() - t0
+            env, tun = parallel._SINGLE_THREAD, parallel._WORKER_MALLOC
+            parallel._SINGLE_THREAD, parallel._WORKER_MALLOC = BASELINE_ENV, ""
+            try:
+                t0 = time.perf_counter()
+                Wo, so = old_solve(TV, TT, b, bc)
+                row["old"] = time.perf_counter() - t0
+            finally:
+                parallel._SINGLE_THREAD, parallel._WORKER_MALLOC = env, tun
             row["old_iters"] = int(np.sum(so["iterations"]))
             print(f"[{name}] previous solver {row['old']:.2f}s, {row['old_iters']} steps", flush=True)
         if not args.no_converged:

@@ -30,6 +30,13 @@ import threading
 #: took 2.6 s instead of 7.6 s.
 _SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OMP_THREAD_LIMIT", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
 
+#: glibc malloc settings for workers: freed memory stays in the heap (no ``mmap`` for large
+#: blocks, no trimming) and is backed by transparent huge pages. A BBW worker factorises a new
+#: free block every active-set step (a factor of 50-100 MB); with glibc's defaults each step got
+#: fresh pages from the kernel, and zeroing them on first touch was 12 % of a step on the
+#: armadillo. Older glibc versions ignore tunables they do not know.
+_WORKER_MALLOC = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=4000000000"
+
 
 #: Environment variable that caps the worker processes of :func:`process_map` (``rigkit batch`` sets it
 #: to 1 inside a job: the job's dask worker already is its share of the cores).
@@ -154,6 +161,7 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
             finished()
         return out
     env = {**os.environ, **_SINGLE_THREAD}
+    env["GLIBC_TUNABLES"] = ":".join(t for t in (env.get("GLIBC_TUNABLES"), _WORKER_MALLOC) if t)
     # The worker must find rigkit (and fn's module) the way this process does.
     src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))

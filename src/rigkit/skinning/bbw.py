@@ -278,6 +278,14 @@ def biharmonic_operator(TV: np.ndarray, TT: np.ndarray) -> sp.csc_matrix:
     return sp.csc_matrix(L.T @ sp.diags(1.0 / m) @ L)
 
 
+#: Fill-reducing ordering of the whole free block, inherited by every active-set step's submatrix:
+#: nested dissection (METIS) made the steps' numeric factorisations 16 % cheaper than AMD on the
+#: armadillo's heaviest bones (27.9 s against 33.2 s of CPU for bones 10, 2 and 12) for 1.1 s more
+#: analysis, once; AMD of each step's own submatrix was not faster either (0.160 s against 0.132 s
+#: at 30k free variables).
+ORDERING = "nesdis"
+
+
 class _Reduced:
     """Factorisations of principal submatrices of one SPD matrix, sharing its ordering.
 
@@ -293,7 +301,7 @@ class _Reduced:
         if HAVE_CHOLMOD:
             from sksparse.cholmod import analyze
 
-            perm = np.asarray(analyze(self.Q, ordering_method="amd").P())
+            perm = np.asarray(analyze(self.Q, ordering_method=ORDERING).P())
         else:
             perm = np.arange(n)
         self.perm = perm
