@@ -133,19 +133,30 @@ def test_bbw_partition_of_unity_and_bounds(data_dir, name, dec):
     assert not any("did not converge" in w for w in r.warnings)
 
 
-@pytest.mark.parametrize("name,dec", [c for c in BBW_CASES if c[0] != "elephant"])
+@pytest.mark.parametrize("name,dec", [c for c in BBW_CASES if c != ("elephant", None)])
 def test_bbw_every_bone_dominates_somewhere(data_dir, name, dec):
     _, _, r = bbw(data_dir, name, dec)
     assert nondominant(r.W) == []
 
 
-@pytest.mark.xfail(strict=True, reason="not met: with BBW the elephant's spine bones 0, 1, 3 dominate nowhere, "
-                   "as with igl.bbw on the same tet mesh (docs/skinning.md)")
 def test_bbw_elephant_every_bone_dominates_somewhere(data_dir):
-    """Full size (about 10 s): the decimated copy above is a different rig for this question (its
-    bones 2 and 17 dominate nowhere). Strict, so that a fix shows here."""
+    """Full size (about 10-30 s). Plain BBW leaves the spine bones 0, 1 and 3 dominating nowhere (as
+    igl.bbw does on the same tet mesh); they get capsule handles (rigkit.skinning.handles), reported
+    in info and warnings, and then every bone dominates some vertices."""
     _, _, r = bbw(data_dir, "elephant")
     assert nondominant(r.W) == []
+    grown = r.info["capsule_bones"]
+    assert {0, 1, 3} <= set(grown)
+    assert all(c["vertices"] > 0 and c["dominates"] > 0 for c in grown.values())
+    assert r.info["still_nowhere"] == []
+    assert any(w.startswith("bone 0 dominated no vertex") for w in r.warnings)
+
+
+@pytest.mark.parametrize("name,dec", [("hand", None), ("arm", None), ("cheburashka", 3000)])
+def test_bbw_no_capsules_where_every_bone_dominates(data_dir, name, dec):
+    """Plain BBW already gives every bone a region here: no capsule, so the weights are plain BBW's."""
+    _, _, r = bbw(data_dir, name, dec)
+    assert "capsule_bones" not in r.info and "capsules" not in r.timings
 
 
 def test_bbw_arm_agrees_with_shipped_weights(data_dir):

@@ -32,6 +32,7 @@ import os
 import sys
 import tempfile
 import threading
+import time
 
 import numpy as np
 import scipy.sparse as sp
@@ -43,8 +44,9 @@ from rigkit.core.parallel import available_cpus, process_map
 from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
-from rigkit.core.solvers import HAVE_CHOLMOD, factorize
+from rigkit.core.solvers import HAVE_CHOLMOD, factorize, solve_constrained
 from rigkit.core.topology import graph_components
+from rigkit.skinning.handles import capsule_warnings, grow_deep_handles, tet_bone_geometry
 from rigkit.skinning.params import TET_QUALITY
 from rigkit.skinning.result import SkinningResult, check_skeleton, normalize_rows, outward_faces, rigid_islands
 
@@ -187,6 +189,9 @@ def bone_control_points(mesh: Mesh, skeleton: Skeleton, samples_per_bone: int | 
         cand = on_bone[j][inside[on_bone[j]]]
         if cand.size == 0:
             raise InputError(f"bone {j} lies outside the mesh (no point of it is inside)", skeleton.source)
+        # Not a point another bone's rescue already took (a shared joint): it would lose it.
+        mine = ~(keep[cand] & (bone[cand] >= 0) & (bone[cand] != j))
+        cand = cand[mine] if mine.any() else cand
         best = cand[np.argmax(d2[cand])]
         keep[best] = True
         bone[best] = j
@@ -620,7 +625,14 @@ def bbw_weights(
         rigidly to its nearest bone (``rigid_islands``, ``island_vertices``);
         an inside-out mesh is used with its orientation reversed (a warning).
         ``timings`` has ``tetrahedralize`` and the solver stages; ``info``
-        has the tet mesh size and active-set iteration counts.
+        has the tet mesh size and active-set iteration counts. A bone
+        with control points that is the strongest influence on no surface
+        vertex (a deep bone, such as the elephant's spine) gets a capsule
+        handle and the bones it touches are solved again
+        (:func:`rigkit.skinning.handles.grow_deep_handles`): ``info`` then
+        has ``capsule_bones`` and the counts, ``timings`` has ``capsules``,
+        and each such bone gets a warning line. Where every bone dominates,
+        nothing changes.
 
     Raises
     ------
@@ -652,31 +664,64 @@ def bbw_weights(
             f"{n_islands} closed part(s) of the mesh ({int(island.sum())} vertices) contain no bone; "
             "each is bound rigidly to its nearest bone"
         )
-        remap = np.cumsum(keep) - 1
-        Wk, stats = bbw_solve(TV[keep], remap[TT[keep[TT].all(axis=1)]], remap[b], bc, tol=tol, max_iter=max_iter,
-                              workers=workers, progress=progress)
-        W = np.zeros((len(TV), bc.shape[1]))
-        W[keep] = Wk
-        W[np.flatnonzero(island), island_bone[island]] = 1.0
-    else:
-        W, stats = bbw_solve(TV, TT, b, bc, tol=tol, max_iter=max_iter, workers=workers, progress=progress)
+    remap = np.cumsum(keep) - 1
+    TTk = remap[TT[keep[TT].all(axis=1)]] if n_islands else TT
+    runs: list = []
+
+    def solve(b_, bc_):
+        """BBW on the solved part of the tet mesh (every run's stats kept in ``runs``)."""
+        opts = dict(tol=tol, max_iter=max_iter, workers=workers, progress=progress)
+        if not n_islands:
+            Wf, s_ = bbw_solve(TV, TT, b_, bc_, **opts)
+        else:
+            Wf = np.zeros((len(TV), bc_.shape[1]))
+            Wf[keep], s_ = bbw_solve(TV[keep], TTk, remap[b_], bc_, **opts)
+        runs.append(s_)
+        return Wf, s_
+
+    cache: dict = {}
+
+    def estimate(b_, bc_):
+        """Unconstrained biharmonic weights for ``b_``, ``bc_`` (bounds ignored): one factorisation, all columns."""
+        if "Q" not in cache:
+            cache["Q"] = biharmonic_operator(TV[keep], TTk)
+        Wf = np.zeros((len(TV), bc_.shape[1]))
+        Wf[keep] = solve_constrained(cache["Q"], None, remap[b_], bc_, what="biharmonic system")
+        return Wf
+
+    W, stats = solve(b, bc)
     D, _ = point_segment_distances(mesh.V, A, B)
+    nearest = np.argmin(D, axis=1)
+    # A bone that dominates no vertex gets a thicker handle (handles.py); a no-op when every bone dominates.
+    usable = keep.copy()
+    usable[:n] = False
+    usable[b] = False
+    t_capsules = time.perf_counter()
+    W, capsules = grow_deep_handles(solve, estimate, W, b, bc, lambda: tet_bone_geometry(TV, mesh, A, B), usable, nearest, st.report)
+    t_capsules = time.perf_counter() - t_capsules
+    warnings += capsule_warnings(capsules)
+    W[np.flatnonzero(island), island_bone[island]] = 1.0
     raw = float(np.abs(W[:n].sum(axis=1) - 1.0).max())
-    Ws, _ = normalize_rows(W[:n], np.argmin(D, axis=1))
-    if not stats["converged"]:
+    Ws, _ = normalize_rows(W[:n], nearest)
+    if not all(r["converged"] for r in runs):
         warnings.append("BBW active set did not converge within max_iter; weights are approximate")
     timings = st.finish()
     for k in ("operators", "unconstrained", "bounds"):
         timings[k] = stats[k]
     timings["solve"] = stats["total"]
     timings["total"] = timings["tetrahedralize"] + stats["total"]
+    if capsules["capsule_bones"]:  # the geometry, the estimates and the repeated solves
+        timings["capsules"] = t_capsules
+        timings["total"] += t_capsules
     info = {
         "tet_vertices": int(TV.shape[0]),
         "tets": int(TT.shape[0]),
-        "constrained_vertices": int(len(b)),
+        "constrained_vertices": int(len(b)) + capsules["capsule_vertices"],
         "iterations": stats["iterations"],
-        "kkt_residual": max(stats["kkt_residual"], default=0.0),
+        "kkt_residual": max(max(r["kkt_residual"], default=0.0) for r in runs),
     }
+    if capsules["capsule_bones"]:
+        info.update(capsules)
     return SkinningResult(W=Ws, method="bbw", unreached_vertices=0, rigid_islands=n_islands,
                           island_vertices=int(island.sum()), raw_partition_error=raw, warnings=warnings,
                           timings=timings, info=info)
