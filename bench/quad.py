@@ -21,7 +21,9 @@ rerun until its count is) and measured the same way:
   for LBS and DQS. ``*_across`` columns bend about the other direction
   across the bone (``d x (d x e)``).
 
-Two rigkit rows: ``rigkit quad`` follows the rig field alone;
+Three rigkit rows per way to a pure-quad mesh (``QuadParams.pure_quad``:
+the global split, the default, untagged; the T-join tagged ``(T-join)``;
+in the same run): ``rigkit quad`` follows the rig field alone;
 ``rigkit quad + poses`` uses the deformation-aware alignment
 (:mod:`rigkit.field.quad.strain`) with sample poses that bend each main joint
 about the measure's axis by +-60 degrees (the animation's bend axes known,
@@ -41,7 +43,7 @@ install pyinstantmeshes==1.0.0 pyquadriflow==0.0.4``) and calls it as a
 subprocess per run. Instant Meshes runs in its default, ``extrinsic`` and
 ``pure_quad`` modes (``remesh_file``, deterministic); QuadriFlow with its
 defaults (seed 0). ``--only arm`` limits the meshes, ``--counts 2500 5000``
-sets the resolutions, ``--no-peers`` runs rigkit alone.
+sets the resolutions, ``--no-peers`` runs rigkit alone, ``--pure-quad split`` leaves the T-join rows out.
 """
 
 from __future__ import annotations
@@ -259,6 +261,8 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="*")
     ap.add_argument("--counts", nargs="*", type=int, default=[2500, 5000])
     ap.add_argument("--json", type=Path, help="also write every row as JSON")
+    ap.add_argument("--pure-quad", nargs="*", default=["split", "tjoin"], choices=["split", "tjoin"],
+                    help="rigkit's ways to a pure-quad mesh (QuadParams.pure_quad); rows of 'tjoin' are tagged")
     args = ap.parse_args(argv)
     py = None if args.no_peers else ensure_peers(args.peers_venv)
     rows = []
@@ -288,18 +292,14 @@ def main(argv=None) -> int:
             raw_around, _ = blend_with_field(mesh.V, mesh.F, field.raw, strain_crosses(mesh.V, mesh.F, W, skel, around),
                                              kappa)
             for count in args.counts:
-                t = time.perf_counter()
-                q = quad_mesh(mesh, field.raw, QuadParams(faces=count))
-                tq = time.perf_counter() - t
-                t = time.perf_counter()
-                qs = quad_mesh(mesh, raw_strain, QuadParams(faces=count))
-                ts = time.perf_counter() - t + t_strain
-                t = time.perf_counter()
-                qa = quad_mesh(mesh, raw_around, QuadParams(faces=count))
-                ta = time.perf_counter() - t
-                entries = [("rigkit quad", q.V, [list(r) for r in q.QF], tq),
-                           ("rigkit quad + poses", qs.V, [list(r) for r in qs.QF], ts),
-                           ("rigkit quad + 2-axis poses", qa.V, [list(r) for r in qa.QF], ta)]
+                entries = []
+                for how in args.pure_quad:
+                    tag = "" if how == "split" else " (T-join)"
+                    for label, r, extra in (("rigkit quad", field.raw, 0.0), ("rigkit quad + poses", raw_strain, t_strain),
+                                            ("rigkit quad + 2-axis poses", raw_around, 0.0)):
+                        t = time.perf_counter()
+                        q = quad_mesh(mesh, r, QuadParams(faces=count, pure_quad=how))
+                        entries.append((label + tag, q.V, [list(x) for x in q.QF], time.perf_counter() - t + extra))
                 if py is not None:
                     for method in ("im-default", "im-extrinsic", "im-purequad", "quadriflow"):
                         try:

@@ -125,6 +125,22 @@ def test_params_are_checked():
         QuadParams(faces=10)
     with pytest.raises(ParamError, match="tolerance"):
         QuadParams(tolerance=0.9)
+    with pytest.raises(ParamError, match="pure_quad"):
+        QuadParams(pure_quad="subdivide")
+
+
+def test_both_ways_to_pure_quads_are_valid(capsule_case):
+    """The T-join cuts a few strips; the global split (default) makes every extracted face 3-5 quads."""
+    mesh, _, field = capsule_case
+    t = quad_mesh(mesh, field.raw, QuadParams(faces=1500, pure_quad="tjoin"))
+    check_valid(t, 1500)
+    assert t.strips > 0 and 0 < t.strip_quads < 0.5 * len(t.QF)
+    # no global split: the extracted quads are (nearly all) output quads, about as many as the output
+    assert t.coarse_quads > 0.5 * len(t.QF)
+    s = quad_mesh(mesh, field.raw, QuadParams(faces=1500))
+    check_valid(s, 1500)
+    assert s.strips == 0
+    assert 4 * s.coarse_quads + 3 * s.coarse_triangles + 5 * s.coarse_pentagons == len(s.QF)
 
 
 def test_coarse_input_is_subdivided_first():

@@ -1,4 +1,7 @@
-"""Every shipped mesh, at two resolutions, gives a valid quad mesh (closed, manifold, pure quad, none inverted)."""
+"""Every shipped mesh, at two resolutions, gives a valid quad mesh (closed, manifold, pure quad, none inverted).
+
+Both ways to pure quads (``QuadParams.pure_quad``): the global split on every mesh, the T-join on two.
+"""
 
 from __future__ import annotations
 
@@ -34,11 +37,13 @@ def fields(data_dir):
     return get
 
 
-@pytest.mark.parametrize("name,target", [("arm", 2500), ("arm", 5000), ("creature", 2500), ("creature", 5000),
-                                         ("armadillo", 5000)])
-def test_shipped_mesh_gives_a_valid_quad_mesh(fields, name, target):
+@pytest.mark.parametrize("name,target,how", [("arm", 2500, "split"), ("arm", 5000, "split"),
+                                             ("creature", 2500, "split"), ("creature", 5000, "split"),
+                                             ("armadillo", 5000, "split"), ("arm", 2500, "tjoin"),
+                                             ("creature", 5000, "tjoin")])
+def test_shipped_mesh_gives_a_valid_quad_mesh(fields, name, target, how):
     mesh, field = fields(name)
-    q = quad_mesh(mesh, field.raw, QuadParams(faces=target))
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=target, pure_quad=how))
     check_valid(q, target)
     s = q.stats
     # close to the input and following the field

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rigkit.core.params import ParamError, Params, check_number
+from rigkit.core.params import ParamError, Params, check_choice, check_number
 from rigkit.core.topology import graph_components
 
 
@@ -43,6 +43,13 @@ class QuadParams(Params):
         :mod:`rigkit.field.quad.strain`): the stretch anisotropy
         ``sigma1 - sigma2`` at which the principal stretch directions and the
         rig field weigh equally (confidence ``a / (a + strain_kappa)``).
+    pure_quad : {"split", "tjoin"}
+        How the extracted quad-dominant mesh becomes pure quad: ``"split"``
+        extracts at twice the output's edge length and splits every face
+        once (Catmull-Clark topology); ``"tjoin"`` extracts at the output's
+        edge length and cuts only the quad strips of a minimum T-join between
+        its odd faces (:mod:`rigkit.field.quad.tjoin`): better corners, more
+        irregular vertices, slower (docs/quad.md).
     """
 
     faces: int = 5000
@@ -53,6 +60,7 @@ class QuadParams(Params):
     smoothing: int = 10
     orientation_smoothing: float = 0.0
     strain_kappa: float = 0.05
+    pure_quad: str = "split"
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -67,6 +75,7 @@ class QuadParams(Params):
         check_number("smoothing", self.smoothing, lo=0, hi=100)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
+        check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))
 
 
 def normalized(X: np.ndarray) -> np.ndarray:

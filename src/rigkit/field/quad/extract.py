@@ -16,9 +16,12 @@
    diagonally to the cross field (the lattice has them where a unit cell was
    split), in rounds of mutually best choices, keeping every vertex at
    valence 3 or more (no doublets).
-4. **Split.** One Catmull-Clark step (topology only) turns every quad into
-   four and every left-over triangle into three quads: the result is pure
-   quad, closed and manifold, and its quads inherit the alignment.
+4. **Pure quad.** Either locally, by the strips of a minimum T-join
+   (:mod:`~rigkit.field.quad.tjoin`), or by one Catmull-Clark step
+   (topology only, :func:`catmull_clark_split`) that turns every quad into
+   four, every left-over triangle into three and every pentagon into five
+   quads: either way the result is pure quad, closed and manifold, and its
+   quads inherit the alignment.
 """
 
 from __future__ import annotations

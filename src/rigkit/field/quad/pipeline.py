@@ -11,9 +11,14 @@ each projected back onto the input; a step that would fold a quad is not
 taken; if a quad stays folded, ``position``, ``extract`` and ``smooth`` are
 redone at a spacing 1 %, 2 % off, at most :data:`RETRIES` times) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
 
-The lattice spacing ``s`` is the side of the extracted (coarse) quads; the
-final split halves it, so the output's edges are about ``s / 2`` long and a
-surface of area ``A`` gets about ``4 A / s^2`` quads.
+The lattice spacing ``s`` is the side of the extracted quad-dominant mesh's
+quads. With ``pure_quad="split"`` (default) every face is split once
+(Catmull-Clark topology), the output's edges are about ``s / 2`` and a
+surface of area ``A`` gets about ``4 A / s^2`` quads; with ``"tjoin"`` that
+mesh is made pure quad locally (:mod:`~rigkit.field.quad.tjoin`: the quad
+strips of a minimum T-join between its odd faces are cut in two), so the
+output's edges are about ``s`` long and the strips add quads on top of
+``A / s^2``.
 """
 
 from __future__ import annotations
@@ -47,10 +52,13 @@ from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stat
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.strain import blend_with_field, strain_crosses
+from rigkit.field.quad.tjoin import pure_quads
 from rigkit.skinning import compute_weights
 
 #: fine vertices per coarse lattice point below which the input is subdivided first
 MIN_FINE_PER_POINT = 6.0
+#: first lattice spacing of the T-join path, in units of ``sqrt(area / quads)`` (the strips' cuts add quads)
+TJOIN_SPACING = 1.2
 #: most rounds of :func:`untangle`
 UNTANGLE_ROUNDS = 60
 #: re-extractions at spacings 1 %, 2 % ... off the calibrated one when quads stay folded after untangling
@@ -71,17 +79,20 @@ class QuadResult:
     stats : dict
         :func:`~rigkit.field.quad.metrics.quad_stats` of the result.
     spacing : float
-        Lattice spacing of the extraction (output edges are about half of it).
+        Lattice spacing of the extraction (output edges are about half of it
+        with the split, about as long with the T-join).
     calibration : list of (spacing, quads)
         Every extraction tried.
     coarse_quads, coarse_triangles, coarse_pentagons : int
-        The extracted quad-dominant mesh before the split.
+        The extracted quad-dominant mesh before it is made pure quad.
     repaired_clusters : int
         Clusters split back by the repair.
     subdivided : int
         Midpoint subdivisions of the input made before the solve.
     timings : dict
         Seconds per stage.
+    strips, strip_quads : int
+        With the T-join: the quad strips cut and the quads they crossed (0 with the split).
     """
 
     V: np.ndarray
@@ -96,6 +107,8 @@ class QuadResult:
     subdivided: int
     timings: dict = field(default_factory=dict)
     coarse_pentagons: int = 0
+    strips: int = 0
+    strip_quads: int = 0
 
     def mesh(self) -> Mesh:
         """The result as a :class:`~rigkit.core.Mesh`: fan triangles for computation, the quads kept for OBJ output."""
@@ -113,6 +126,8 @@ class QuadResult:
             "coarse_quads": self.coarse_quads,
             "coarse_triangles": self.coarse_triangles,
             "coarse_pentagons": self.coarse_pentagons,
+            "strips": self.strips,
+            "strip_quads": self.strip_quads,
             "repaired_clusters": self.repaired_clusters,
             "subdivided": self.subdivided,
             "timings_s": self.timings,
@@ -378,12 +393,13 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         raw = np.asarray(raw, dtype=np.float64)
         area = float(face_areas(V, F).sum())
         target = params.faces if params.faces > 0 else max(24, int(round(area / params.edge_length ** 2)))
-        s = 2.0 * np.sqrt(area / target)
+        split = params.pure_quad == "split"  # the lattice at twice the output's edge length, then split
+        s = (2.0 if split else TJOIN_SPACING) * np.sqrt(area / target)
     with st.stage("orientation"):
         N, Q = vertex_cross_field(V, F, raw, field_source)
         Vf, Ff, rawf = V, F, raw
         subdivided = 0
-        while len(Vf) < MIN_FINE_PER_POINT * target / 4.0 and subdivided < 3:
+        while len(Vf) < MIN_FINE_PER_POINT * target / (4.0 if split else 1.0) and subdivided < 3:
             Vf, Ff, parent = midpoint_subdivide(Vf, Ff)
             rawf = rawf[parent]
             subdivided += 1
@@ -409,12 +425,6 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             NV, QV = vertex_crosses(lab, len(P), N, Q, A)
             quads, tris = pair_triangles(Fq, P, NV, QV)
             quads, tris, pentas = merge_pentagons(quads, tris, P, NV)
-            count = 4 * len(quads) + 3 * len(tris) + 5 * len(pentas)
-        calibration.append((s, count))
-        return abs(count / target - 1.0), s, quads, tris, pentas, P, splits, lab
-
-    def split_and_smooth(quads, tris, pentas, P, lab):
-        with st.stage("smooth"):
             ek, epos = fine_edge_points(Vf, E, lab, len(P))
             nq = len(P)
 
@@ -422,14 +432,23 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
                 return epos[np.clip(np.searchsorted(ek, np.minimum(x, y) * nq + np.maximum(x, y)), 0, len(ek) - 1)]
 
             tc = Vf[Ff[first_face(tris, Ff, lab)]].mean(axis=1)
-            X, QF = catmull_clark_split([quads, tris, pentas], P, (ek, epos),
-                                        [edge_point(quads[:, 0], quads[:, 2]), tc,
-                                         edge_point(pentas[:, 0], pentas[:, 2])])
+            centres = [edge_point(quads[:, 0], quads[:, 2]), tc, edge_point(pentas[:, 0], pentas[:, 2])]
+            if params.pure_quad == "tjoin":
+                X, QF, info = pure_quads([quads, tris, pentas], P, (ek, epos), centres)
+            else:
+                X, QF = catmull_clark_split([quads, tris, pentas], P, (ek, epos), centres)
+                info = {"strips": 0, "strip_quads": 0}
             used, QF = np.unique(QF, return_inverse=True)  # drop clusters left on no face
             X, QF = X[used], QF.reshape(-1, 4)
+            info.update(coarse_quads=len(quads), coarse_triangles=len(tris), coarse_pentagons=len(pentas))
+        calibration.append((s, len(QF)))
+        return abs(len(QF) / target - 1.0), s, X, QF, info, splits
+
+    def smooth(X, QF):
+        with st.stage("smooth"):
             X = smooth_on_surface(X, QF, V, F, params.smoothing)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF))
-        return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
+        return X, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
     best = None
     calibration = []
@@ -440,24 +459,26 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         if tried[0] <= params.tolerance:
             break
         s = next_spacing(calibration, target)
-    err, s, quads, tris, pentas, P, splits, lab = best
-    X, QF, inverted = split_and_smooth(quads, tris, pentas, P, lab)
+    err, s, X, QF, info, splits = best
+    X, inverted = smooth(X, QF)
     # a fold the untangling could not undo (thin parts): re-extract at a slightly other spacing
     for k in range(RETRIES if inverted else 0):
         tried = extract_at(best[1] * (1.0 + 0.01 * (k // 2 + 1) * (-1) ** k))
         if tried[0] > max(params.tolerance, err):
             continue
-        Xr, QFr, inv_r = split_and_smooth(*tried[2:6], tried[7])
+        Xr, inv_r = smooth(tried[2], tried[3])
         if inv_r < inverted:
-            err, s, quads, tris, pentas, P, splits, lab = tried
-            X, QF, inverted = Xr, QFr, inv_r
+            err, s, _, QF, info, splits = tried
+            X, inverted = Xr, inv_r
         if inverted == 0:
             break
     with st.stage("metrics"):
         stats = quad_stats(X, QF, V, F, raw)
     return QuadResult(V=X, QF=QF, params=params, stats=stats, spacing=s, calibration=calibration,
-                      coarse_quads=len(quads), coarse_triangles=len(tris), repaired_clusters=splits,
-                      subdivided=subdivided, timings=st.finish(), coarse_pentagons=len(pentas))
+                      coarse_quads=info["coarse_quads"], coarse_triangles=info["coarse_triangles"],
+                      repaired_clusters=splits, subdivided=subdivided, timings=st.finish(),
+                      coarse_pentagons=info["coarse_pentagons"], strips=info["strips"],
+                      strip_quads=info["strip_quads"])
 
 
 def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning: str = "bbw",
