@@ -9,6 +9,7 @@ and behind ``RIGKIT_SLOW=1``.
 
 from __future__ import annotations
 
+import json
 import os
 
 import igl
@@ -150,6 +151,9 @@ def test_bbw_elephant_every_bone_dominates_somewhere(data_dir):
     assert all(c["vertices"] > 0 and c["dominates"] > 0 for c in grown.values())
     assert r.info["still_nowhere"] == []
     assert any(w.startswith("bone 0 dominated no vertex") for w in r.warnings)
+    # What `rigkit skin --json` writes (JSON keys are strings).
+    d = json.loads(json.dumps(r.to_dict()))
+    assert d["bones_dominating_nowhere"] == [] and {"0", "1", "3"} <= set(d["capsule_bones"])
 
 
 @pytest.mark.parametrize("name,dec", [("hand", None), ("arm", None), ("cheburashka", 3000)])

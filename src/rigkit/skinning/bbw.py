@@ -495,7 +495,7 @@ def bbw_solve(
     bc: np.ndarray,
     *,
     tol: float = 1e-7,
-    xtol: float = 1e-5,
+    xtol: float = 1e-4,
     max_iter: int = 400,
     tail: float = TAIL,
     workers: int | None = None,
@@ -517,7 +517,11 @@ def bbw_solve(
         drift to 3e-2 on cheburashka.
     xtol : float
         Also stop a bone once two consecutive steps moved its weights by
-        less than this (see :func:`_box_qp_active_set`); 0 disables.
+        less than this (see :func:`_box_qp_active_set`); 0 disables. On the
+        armadillo 1e-4 takes 517 steps instead of 564 (1e-5), 30.4 s
+        against 36.5 s, and both are 3.1e-4 from the fully converged
+        weights; on hand, elephant and cheburashka 1e-4 was measured at
+        most 3.4e-4 from them.
     max_iter : int
         Active-set iterations per weight function.
     tail : float

@@ -79,6 +79,9 @@ class SkinningResult:
         Keys: ``method``, ``time_s``, ``min_weight``, ``max_weight``,
         ``max_partition_error``, ``unreached_vertices``, ``rigid_islands``,
         ``island_vertices``, ``raw_partition_error`` (when known),
+        ``bones_dominating_nowhere`` (bones that are the strongest influence
+        on no vertex), ``capsule_bones`` (BBW's capsule handles, when any:
+        per bone its scale, tet vertices and the vertices it dominates),
         ``warnings``, and one ``time_<stage>_s`` per timing stage.
         """
         out = {
@@ -90,8 +93,12 @@ class SkinningResult:
             "unreached_vertices": int(self.unreached_vertices),
             "rigid_islands": int(self.rigid_islands),
             "island_vertices": int(self.island_vertices),
+            "bones_dominating_nowhere": (np.setdiff1d(np.arange(self.W.shape[1]), np.argmax(self.W, axis=1)).tolist()
+                                         if self.W.size else []),
             "warnings": list(self.warnings),
         }
+        if self.info.get("capsule_bones"):
+            out["capsule_bones"] = {str(j): dict(c) for j, c in self.info["capsule_bones"].items()}
         if self.raw_partition_error is not None:
             out["raw_partition_error"] = float(self.raw_partition_error)
         for k, v in self.timings.items():
