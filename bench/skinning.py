@@ -65,7 +65,7 @@ BASELINE_ENV = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL
 from rigkit.core import parallel  # noqa: E402
 from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
-from rigkit.skinning.bbw import bbw_solve, tetrahedralize_with_bones  # noqa: E402
+from rigkit.skinning.bbw import bbw_solve, bbw_weights, tetrahedralize_with_bones  # noqa: E402
 from rigkit.skinning.heat import AREA_FACTOR, heat_sources, heat_weights  # noqa: E402
 from rigkit.skinning.result import normalize_rows  # noqa: E402
 
@@ -284,6 +284,12 @@ def main(argv=None):
         row["iters"] = int(np.sum(stats["iterations"]))
         row["kkt"] = max(stats["kkt_residual"])
         row["bbw_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(Ws, 1).tolist()))
+        if row["bbw_nodom"]:  # plain BBW leaves bones without a region: what the capsule handles of bbw_weights give
+            t0 = time.perf_counter()
+            rc = bbw_weights(mesh, sk)
+            row["capsule_s"] = time.perf_counter() - t0
+            row["capsule_bones"] = sorted(rc.info.get("capsule_bones", {}))
+            row["capsule_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(rc.W, 1).tolist()))
         print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s, {row['iters']} steps", flush=True)
         if old_solve is not None:
             env, tun = parallel._SINGLE_THREAD, parallel._WORKER_MALLOC
@@ -362,6 +368,10 @@ def main(argv=None):
         if "iters" in r:
             extra.append(f"active-set steps (all bones) {r['iters']}")
             extra.append(f"bbw bones dominating nowhere: {', '.join(map(str, r['bbw_nodom'])) or 'none'}")
+        if "capsule_bones" in r:
+            extra.append(f"with capsule handles (bbw_weights, {r['capsule_s']:.1f} s in all) on bones "
+                         f"{', '.join(map(str, r['capsule_bones']))}: dominating nowhere "
+                         f"{', '.join(map(str, r['capsule_nodom'])) or 'none'}")
         if "diff_converged" in r:
             extra.append(f"the fully converged solve took {r['converged_s']:.1f} s")
         if "heat_far_ref" in r:
