@@ -50,6 +50,10 @@ class QuadParams(Params):
         edge length and cuts only the quad strips of a minimum T-join between
         its odd faces (:mod:`rigkit.field.quad.tjoin`): better corners, more
         irregular vertices, slower (docs/quad.md).
+    valence_cleanup : int
+        Rounds of edge rotations on the pure-quad mesh before the smoothing
+        (:mod:`rigkit.field.quad.cleanup`: each lowers ``sum |valence - 4|``
+        and folds no quad); 0 turns the clean-up off.
     """
 
     faces: int = 5000
@@ -61,6 +65,7 @@ class QuadParams(Params):
     orientation_smoothing: float = 0.0
     strain_kappa: float = 0.05
     pure_quad: str = "split"
+    valence_cleanup: int = 0
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -76,6 +81,7 @@ class QuadParams(Params):
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
         check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))
+        check_number("valence_cleanup", self.valence_cleanup, lo=0, hi=100, integer=True)
 
 
 def normalized(X: np.ndarray) -> np.ndarray:

@@ -38,6 +38,7 @@ from rigkit.core.topology import connected_components, fan_triangulate, is_close
 from rigkit.field.pipeline import FieldResult, compute_rig_field
 from rigkit.field.polyvector import FieldParams
 from rigkit.field.quad.base import QuadParams, normalized, project_tangent
+from rigkit.field.quad.cleanup import rotate_edges
 from rigkit.field.quad.extract import (
     catmull_clark_split,
     collapse_and_repair,
@@ -445,10 +446,15 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         return abs(len(QF) / target - 1.0), s, X, QF, info, splits
 
     def smooth(X, QF):
+        if params.valence_cleanup:
+            with st.stage("cleanup"):
+                _, f, _ = closest_points(V, F, X)  # the input's normal at each vertex judges folds
+                VN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
+                QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
             X = smooth_on_surface(X, QF, V, F, params.smoothing)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF))
-        return X, int(np.count_nonzero(sj.min(axis=1) <= 0))
+        return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
     best = None
     calibration = []
@@ -460,16 +466,16 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             break
         s = next_spacing(calibration, target)
     err, s, X, QF, info, splits = best
-    X, inverted = smooth(X, QF)
+    X, QF, inverted = smooth(X, QF)
     # a fold the untangling could not undo (thin parts): re-extract at a slightly other spacing
     for k in range(RETRIES if inverted else 0):
         tried = extract_at(best[1] * (1.0 + 0.01 * (k // 2 + 1) * (-1) ** k))
         if tried[0] > max(params.tolerance, err):
             continue
-        Xr, inv_r = smooth(tried[2], tried[3])
+        Xr, QFr, inv_r = smooth(tried[2], tried[3])
         if inv_r < inverted:
-            err, s, _, QF, info, splits = tried
-            X, inverted = Xr, inv_r
+            err, s, _, _, info, splits = tried
+            X, QF, inverted = Xr, QFr, inv_r
         if inverted == 0:
             break
     with st.stage("metrics"):
