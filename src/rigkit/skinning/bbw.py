@@ -518,8 +518,9 @@ def bbw_solve(
     xtol : float
         Also stop a bone once two consecutive steps moved its weights by
         less than this (see :func:`_box_qp_active_set`); 0 disables. On the
-        armadillo 1e-4 takes 517 steps instead of 564 (1e-5), 30.4 s
-        against 36.5 s, and both are 3.1e-4 from the fully converged
+        armadillo 1e-4 takes 517 steps instead of 564 (1e-5; 30.4 s
+        against 36.5 s in one loaded run, 32.0 s against 33.2 s in two
+        quiet ones), and both are 3.1e-4 from the fully converged
         weights; on hand, elephant and cheburashka 1e-4 was measured at
         most 3.4e-4 from them.
     max_iter : int
