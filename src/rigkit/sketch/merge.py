@@ -59,15 +59,14 @@ def _split_target(A: Part, WA, e: int, t: float):
     return C2, BE2, W2, j
 
 
-def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParams, rings: int = 4,
+def merge_parts(part: Part, target: Part, snap: dict, params: SketchParams, rings: int = 4,
                 snap_radius: float = 0.0):
-    """The union of ``part`` (moved by ``shift`` then snapped) and ``target`` as one rigged Part.
+    """The union of ``part`` (snapped from where it is) and ``target`` as one rigged Part.
 
     Parameters
     ----------
     part, target : Part
-    shift : (3,) float array
-        World translation of ``part`` before snapping.
+        ``part`` where the user dropped it (world coordinates).
     snap : dict
         ``{"joint": j, "target_joint": k}``, either or both missing (the
         closest pair is chosen).
@@ -91,8 +90,8 @@ def merge_parts(part: Part, target: Part, shift, snap: dict, params: SketchParam
         the part's bone ``k``, ``-1`` new.
     """
     A, B = target, part
-    CA, CB = A.skeleton.C, B.skeleton.C + shift
-    VB = B.mesh.V + shift
+    CA, CB = A.skeleton.C, B.skeleton.C
+    VB = B.mesh.V
     bA, bB = A.skeleton.n_bones, B.skeleton.n_bones
     WA = np.hstack([A.W, np.zeros((A.mesh.n_vertices, bB))])
     WB = np.hstack([np.zeros((B.mesh.n_vertices, bA)), B.W])

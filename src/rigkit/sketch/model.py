@@ -382,9 +382,8 @@ class RiggedModel:
         shift = np.zeros(3) if offset is None else self._canvas_shift(offset, view, "merge")
         if snap is not None and not isinstance(snap, dict):
             raise InputError("snap must be an object like {\"joint\": 0, \"target_joint\": 3}", "merge snap")
-        radius = self.params.merge_snap_px * self.canvas.px_scale / self.canvas.S
         moved = self._dropped_in_rest(i, j, shift)
-        merged, msrc = merge_parts(moved, self.parts[j], np.zeros(3), snap or {}, self.params, snap_radius=radius)
+        merged, msrc = merge_parts(moved, self.parts[j], snap or {}, self.params, snap_radius=self.merge_snap_radius)
         parts = [p for k, p in enumerate(self.parts) if k not in (i, j)]
         idx = j if j < i else j - 1
         parts.insert(idx, merged)
@@ -505,6 +504,11 @@ class RiggedModel:
         parts = self.parts[:i] + self.parts[i + 1:]
         src = np.concatenate([np.arange(off[i]), np.arange(off[i + 1], off[-1])])
         self._commit({"op": "delete_part", "part": i}, parts, seconds=time.perf_counter() - t, src=src)
+
+    @property
+    def merge_snap_radius(self) -> float:
+        """World units within which a merge drop snaps to an existing joint (``SketchParams.merge_snap_px``)."""
+        return self.params.merge_snap_px * self.canvas.px_scale / self.canvas.S
 
     def _canvas_shift(self, offset, view, op: str) -> np.ndarray:
         """World translation of ``[dx, dy]`` canvas pixels in ``view`` (errors name ``op``'s offset or view)."""

@@ -628,7 +628,7 @@ def encode_state(model, rev: int, op_ms: float = 0.0, posed: bool = False) -> di
         "parts": [],
         "pose": None,
         "keys": [float(t) for t in m.keys],
-        "merge_snap": float(m.params.merge_snap_px * m.canvas.px_scale / m.canvas.S),
+        "merge_snap": float(m.merge_snap_radius),
     }
     if not parts:
         return out

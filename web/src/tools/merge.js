@@ -5,11 +5,6 @@
 // splitting the target bone at the drop point or snapping to the near joint.
 import * as THREE from 'three';
 
-/**
- * World units within which the drop snaps to an existing joint when the state does not say (`state.merge_snap`,
- * the session's SketchParams.merge_snap_px): the library's default, 25 reference pixels on its 800 x 600 canvas.
- */
-export const MERGE_SNAP_WORLD = 25 / 400;
 /** screen pixels within which a dragged joint must come to another part's skeleton to attach there */
 export const MERGE_REACH_PX = 140;
 
@@ -66,6 +61,7 @@ export function mergeTool() {
       const P = rig.posedJoints(); // includes the offset for the dragged part's joints
       const S = P.map((p) => scene.worldToPixel(p));
       const mine = new Set(dm.joints);
+      const snapPx = (rig.state?.merge_snap ?? 0) * scene.baseScale * scene.camera.zoom; // the session's snap radius, on screen (a drag needs a state)
       /** @type {{d: number, target: number, point: THREE.Vector3 | null, joint: number | null}} */
       let best = { d: MERGE_REACH_PX, target: -1, point: null, joint: null };
       for (const j of dm.joints) {
@@ -75,7 +71,6 @@ export function mergeTool() {
           const d = Math.hypot(S[h][0] + u * (S[t][0] - S[h][0]) - S[j][0], S[h][1] + u * (S[t][1] - S[h][1]) - S[j][1]);
           if (d >= best.d) return;
           const dh = Math.hypot(S[h][0] - S[j][0], S[h][1] - S[j][1]), dt = Math.hypot(S[t][0] - S[j][0], S[t][1] - S[j][1]);
-          const snapPx = (rig.state?.merge_snap ?? MERGE_SNAP_WORLD) * scene.baseScale * scene.camera.zoom;
           const near = Math.min(dh, dt) <= snapPx ? (dh <= dt ? h : t) : null;
           best = { d, target: rig.jointPart(h), joint: near, point: near !== null ? P[near].clone() : P[h].clone().lerp(P[t], u) };
         });
