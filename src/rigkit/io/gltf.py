@@ -40,7 +40,7 @@ from rigkit.core.operators import vertex_normals
 from rigkit.core.rig import Rig, check_weights
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.topology import graph_components
-from rigkit.core.transforms import quat_to_matrix
+from rigkit.core.transforms import hemisphere_continuous, quat_to_matrix
 from rigkit.io.atomic import write_output
 from rigkit.io.text import read_bytes, source_name
 
@@ -425,9 +425,7 @@ def _add_animation(gltf, b, animation, nb: int, first: int, name: str, source) -
     norm = np.linalg.norm(Q, axis=2, keepdims=True)
     if (norm < 1e-12).any():
         raise InputError("animation has a zero quaternion", source)
-    Q = Q / norm
-    for k in range(1, len(Q)):  # the shorter arc between keys, whatever the player does with signs
-        Q[k][np.einsum("ij,ij->i", Q[k - 1], Q[k]) < 0] *= -1.0
+    Q = hemisphere_continuous(Q / norm)  # the shorter arc between keys, whatever the player does with signs
     moving = np.flatnonzero(~np.all(np.isclose(np.abs(Q[:, :, 3]), 1.0, rtol=0, atol=1e-12), axis=0))
     if len(moving) == 0:
         return

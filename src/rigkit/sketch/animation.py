@@ -88,20 +88,3 @@ def pose_at(keys, t: float, default) -> np.ndarray:
     (t0, q0), (t1, q1) = keys[i], keys[i + 1]
     return quat_slerp(q0, q1, (t - t0) / (t1 - t0))
 
-
-def hemisphere_continuous(Qs) -> np.ndarray:
-    """Key poses ``(k, b, 4)`` with each key's quaternion signs flipped to lie within 90 degrees of the previous.
-
-    The same rotations; a player that interpolates the raw components or
-    does not take the shorter arc then still turns the short way.
-
-    Examples
-    --------
-    >>> hemisphere_continuous(np.array([[[0, 0, 0, 1.0]], [[0, 0, 0, -1.0]]])).tolist()
-    [[[0.0, 0.0, 0.0, 1.0]], [[-0.0, -0.0, -0.0, 1.0]]]
-    """
-    Q = np.array(Qs, dtype=np.float64)
-    for k in range(1, len(Q)):
-        d = np.einsum("ij,ij->i", Q[k - 1], Q[k])
-        Q[k][d < 0] *= -1.0
-    return Q

@@ -35,7 +35,7 @@ from rigkit.core.transforms import quat_normalize
 from rigkit.io.gltf import write_glb
 from rigkit.io.meshes import write_mesh
 from rigkit.skinning.deform import dqs, forward_kinematics, lbs, posed_joints
-from rigkit.sketch.animation import IDENTITY, carry, check_time, hemisphere_continuous, pose_at
+from rigkit.sketch.animation import IDENTITY, carry, check_time, pose_at
 from rigkit.sketch.build import build_part, import_rig_arrays, import_rig_part
 from rigkit.sketch.cut import cut_part, cutting_plane, rest_plane
 from rigkit.sketch.merge import merge_parts
@@ -759,7 +759,7 @@ class RiggedModel:
             mesh = Mesh(self.posed_vertices(), mesh.F, check_degenerate=False)
             skel = Skeleton(self.posed_joints(), skel.BE)
         elif animation and self._state.keys:
-            anim = ([t for t, _ in self._state.keys], hemisphere_continuous([Q for _, Q in self._state.keys]))
+            anim = ([t for t, _ in self._state.keys], np.array([Q for _, Q in self._state.keys]))
         if path is None:
             buf = io.BytesIO()
             write_glb(buf, mesh, skeleton=skel, W=rig.W, animation=anim)
