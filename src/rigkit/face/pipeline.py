@@ -518,18 +518,23 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
                 raise InputError(f"weights-init array must be ({len(S)}, {k}), got {guesses.shape}")
             if (np.isfinite(guesses) & ((guesses < 0) | (guesses > 1))).any() or np.isinf(guesses).any():
                 raise InputError("weights-init weights must be in [0, 1] (NaN: no guess)")
-        support = None
+        requested = None  # the shapes each scan may use: its guessed ones (a scan with none: all)
         if guesses is not None and params.exclusive_guesses:
-            support = np.isfinite(guesses)
-            support[~support.any(axis=1)] = True
-        requested = support
-        has_guess = np.zeros(len(S), bool) if guesses is None else np.isfinite(guesses).any(axis=1)
+            requested = np.isfinite(guesses)
+            requested[~requested.any(axis=1)] = True
+
+        def fit(D, Y, it):
+            """The weights of the shapes ``D`` on the scans' offsets ``Y``, at refinement iteration ``it``."""
+            support = requested
+            if requested is not None and params.extra_gain < 1:  # strong unrequested co-activations get their shape
+                support = add_extras(D, Y, requested, params.extra_gain, params.extra_size)
+            return fit_weights(D, Y, l1_weights(params, D, Y), params.schedule("closeness", it), guesses,
+                               solver=params.weight_solver, refit=params.refit_weights, support=support)
+
         R, t, _ = procrustes(S[:, rig_idx], np.broadcast_to(N[rig_idx], (len(S), len(rig_idx), 3)).copy())
         aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
-        if requested is not None and params.extra_gain < 1:  # strong unrequested co-activations get their shape
-            support = add_extras(prior, aligned - N, requested, params.extra_gain, params.extra_size)
-        W = fit_weights(prior, aligned - N, l1_weights(params, prior, aligned - N), params.schedule("closeness", 0), guesses,
-                        solver=params.weight_solver, refit=params.refit_weights, support=support)
+        Y = aligned - N
+        W = fit(prior, Y, 0)
         pred = N + np.tensordot(W, prior, axes=(1, 0))
         res = scan_residuals(aligned, pred)
 
@@ -553,7 +558,6 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
         cv_vertices = movable[:: max(1, -(-len(movable) // CV_VERTICES))]
     cv_log = []
     it_run = 0
-    Y = aligned - N
     res_rigid = (aligned - pred)[:, rig_idx]
     for it in range(1, params.iterations + 1):
         st.report(f"refine {it}/{params.iterations}")
@@ -575,7 +579,7 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
             # shape carried by the locality weights
             # (a shape a session asked for in its one scan is known to be in it: beta_requested; one the weight
             # QP put in a single scan may be a spurious pick: beta_untested)
-            asked = np.zeros(k, bool) if requested is None else ((W > 0) & requested & has_guess[:, None]).any(axis=0)
+            asked = np.zeros(k, bool) if requested is None else ((W > 0) & np.isfinite(guesses)).any(axis=0)
             beta_u = np.where(asked, params.beta_requested, params.beta_untested)
             scale = np.where(untested, beta_u / cv["beta"], 1.0)
             x, e0 = refine_offsets(W, Rs, lam * scale[:, None], cv["beta"], chunk=params.chunk, noise_energy=True)
@@ -584,10 +588,7 @@ def build_face_rig(generic: BlendshapeRig, target_neutral, scans, params: FacePa
             x = shrink_to_noise(x, e0, params.noise_shrink * noise_var)
             deltas = prior + x * selected[:, None, None]
         with st.stage("align+weights"):
-            if requested is not None and params.extra_gain < 1:
-                support = add_extras(deltas, Y, requested, params.extra_gain, params.extra_size)
-            W = fit_weights(deltas, Y, l1_weights(params, deltas, Y), params.schedule("closeness", it), guesses,
-                            solver=params.weight_solver, refit=params.refit_weights, support=support)
+            W = fit(deltas, Y, it)
             pred = N + np.tensordot(W, deltas, axes=(1, 0))
             R, t, _ = procrustes(S[:, rig_idx], np.ascontiguousarray(pred[:, rig_idx]))
             aligned = np.einsum("bij,bnj->bni", R, S) + t[:, None]
