@@ -18,6 +18,22 @@ from rigkit.core.topology import fan_triangulate
 from rigkit.field.quad.base import normalized, polygon_defects, project_tangent
 
 
+def surface_tree(V, F):
+    """libigl's AABB tree of the triangle mesh ``(V, F)``, for the ``tree`` argument of the functions here.
+
+    Examples
+    --------
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
+    >>> int(closest_points(V, F, np.array([[0.2, 0.2, 1.0]]), surface_tree(V, F))[1][0])
+    0
+    """
+    import igl  # deferred: libigl is a core dependency but loads slowly (0.3 s), only for measurements
+
+    tree = igl.AABB()
+    tree.init(V, F)
+    return tree
+
+
 def closest_points(V, F, X, tree=None):
     """Squared distances, closest faces and closest points of ``X`` on the triangle mesh ``(V, F)`` (libigl AABB).
 
@@ -28,11 +44,8 @@ def closest_points(V, F, X, tree=None):
     >>> round(float(d[0]), 9), int(f[0]), np.round(C[0], 9).tolist()
     (1.0, 0, [0.2, 0.2, 0.0])
     """
-    import igl  # deferred: libigl is a core dependency but loads slowly (0.3 s), only for measurements
-
     if tree is None:
-        tree = igl.AABB()
-        tree.init(V, F)
+        tree = surface_tree(V, F)
     return tree.squared_distance(V, F, np.ascontiguousarray(X, dtype=np.float64))
 
 
@@ -105,8 +118,10 @@ def field_deviation(X, QF, V, F, raw, tree=None) -> np.ndarray:
     return 45.0 - np.abs(r - 45.0)
 
 
-def quad_stats(X, QF, V, F, raw=None) -> dict:
+def quad_stats(X, QF, V, F, raw=None, tree=None) -> dict:
     """The statistics ``rigkit quad --json`` reports for the quad mesh ``(X, QF)`` made from ``(V, F)``.
+
+    ``tree``: :func:`surface_tree` of ``(V, F)`` when the caller has one.
 
     Returns
     -------
@@ -137,10 +152,8 @@ def quad_stats(X, QF, V, F, raw=None) -> dict:
     val = np.bincount(np.concatenate([QF.ravel(), np.roll(QF, -1, axis=1).ravel()]), minlength=n) // 2
     used = np.zeros(n, bool)
     used[QF.ravel()] = True
-    import igl  # deferred: as in closest_points
-
-    tree = igl.AABB()
-    tree.init(V, F)
+    if tree is None:
+        tree = surface_tree(V, F)
     d2, _, _ = closest_points(V, F, X, tree)
     ang, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
     T, _ = fan_triangulate(QF)

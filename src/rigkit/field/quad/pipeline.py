@@ -49,7 +49,7 @@ from rigkit.field.quad.extract import (
     pair_triangles,
     vertex_crosses,
 )
-from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at
+from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.strain import blend_with_field, strain_crosses
@@ -179,7 +179,7 @@ def midpoint_subdivide(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.nda
     return np.concatenate([V, Vm]), F2, np.tile(np.arange(m), 4)
 
 
-def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5) -> np.ndarray:
+def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None) -> np.ndarray:
     """Tangential uniform-Laplacian smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
 
     A step is kept only where it folds no quad (scaled Jacobian stays > 0.05
@@ -187,11 +187,11 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5) -> np.ndarray:
     fold keep their previous position. Then :func:`snap_features` puts back
     tips the smoothing rounded off, and quads still folded (thin parts, where
     a projection lands on the wrong side) are untangled by :func:`untangle`.
+    ``tree``: :func:`~rigkit.field.quad.metrics.surface_tree` of ``(V, F)``
+    when the caller has one.
     """
-    import igl  # deferred: libigl loads slowly; only the pipeline's last stages need its AABB tree
-
-    tree = igl.AABB()
-    tree.init(V, F)
+    if tree is None:
+        tree = surface_tree(V, F)
     a = QF.ravel()
     b = np.roll(QF, -1, axis=1).ravel()
     n = len(X)
@@ -445,15 +445,17 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         calibration.append((s, len(QF)))
         return abs(len(QF) / target - 1.0), s, X, QF, info, splits
 
+    tree = surface_tree(V, F)  # the input's AABB tree, for every smoothing try and the metrics
+
     def smooth(X, QF):
         if params.valence_cleanup:
             with st.stage("cleanup"):
-                _, f, _ = closest_points(V, F, X)  # the input's normal at each vertex judges folds
+                _, f, _ = closest_points(V, F, X, tree)  # the input's normal at each vertex judges folds
                 VN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
                 QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
-            X = smooth_on_surface(X, QF, V, F, params.smoothing)
-            _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF))
+            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree)
+            _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
         return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
     best = None
@@ -479,7 +481,7 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         if inverted == 0:
             break
     with st.stage("metrics"):
-        stats = quad_stats(X, QF, V, F, raw)
+        stats = quad_stats(X, QF, V, F, raw, tree=tree)
     return QuadResult(V=X, QF=QF, params=params, stats=stats, spacing=s, calibration=calibration,
                       coarse_quads=info["coarse_quads"], coarse_triangles=info["coarse_triangles"],
                       repaired_clusters=splits, subdivided=subdivided, timings=st.finish(),

@@ -181,15 +181,16 @@ def perfect_matching(D: np.ndarray) -> np.ndarray:
     n = len(D)
     k = NEAREST
     big = float(np.max(D[np.isfinite(D)], initial=0.0)) + 1.0
+    Dm = np.where(np.eye(n, dtype=bool), np.inf, D)
     while True:
         kk = min(k, n - 1)
-        Dm = np.where(np.eye(n, dtype=bool), np.inf, D)
         near = np.argpartition(Dm, kk - 1, axis=1)[:, :kk] if kk < n - 1 else np.tile(np.arange(n), (n, 1))
         i = np.repeat(np.arange(n), near.shape[1])
         j = near.ravel()
-        ok = (i < j) & np.isfinite(Dm[i, j])
-        a = np.r_[i[ok], j[(i > j) & np.isfinite(Dm[i, j])]]
-        b = np.r_[j[ok], i[(i > j) & np.isfinite(Dm[i, j])]]
+        finite = np.isfinite(Dm[i, j])
+        ok, back = (i < j) & finite, (i > j) & finite
+        a = np.r_[i[ok], j[back]]
+        b = np.r_[j[ok], i[back]]
         g = nx.Graph()
         g.add_nodes_from(range(n))
         g.add_weighted_edges_from(zip(a.tolist(), b.tolist(), (big - D[a, b]).tolist()))
