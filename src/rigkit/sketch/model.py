@@ -610,7 +610,8 @@ class RiggedModel:
         ``model.pose(model.pose_at(t), record=False)``.
         """
         t = check_time(time, "pose_at")
-        return pose_at(self._state.keys, t, self.current_pose())
+        keys = self._state.keys
+        return pose_at(keys, t, None if keys else self.current_pose())  # the current pose only when it is the answer
 
     # ------------------------------------------------------------- posing
     def pose(self, rotations, method: str = "lbs", record: bool = True) -> np.ndarray:
