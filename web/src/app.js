@@ -419,7 +419,7 @@ export class App {
       last = now;
       if (this.time > end) this.time = 0;
       this.showFrame(anim, this.time);
-      this.ui.showTimeline(keys, this.time, true);
+      this.ui.showTime(keys, this.time); // the keys and the buttons do not change while playing
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);

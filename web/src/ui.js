@@ -182,11 +182,8 @@ export class Ui {
    * @param {boolean} playing
    */
   showTimeline(keys, time, playing) {
-    const slider = /** @type {HTMLInputElement} */ ($('time'));
     const length = Math.max(4, Math.ceil((keys.at(-1) ?? 0) + 1));
-    slider.max = String(length);
-    slider.value = String(time);
-    $('time-label').textContent = `${time.toFixed(2)} s · ${keys.length} key${keys.length === 1 ? '' : 's'}`;
+    /** @type {HTMLInputElement} */ ($('time')).max = String(length);
     const ticks = $('key-ticks');
     ticks.replaceChildren(...keys.map((k) => {
       const t = document.createElement('span');
@@ -197,6 +194,17 @@ export class Ui {
     }));
     button('play').textContent = playing ? 'Pause' : 'Play';
     button('play').disabled = keys.length < 2;
+    this.showTime(keys, time);
+  }
+
+  /**
+   * The time on the timeline (slider, label, Remove key), the keys unchanged: what playback updates each frame.
+   * @param {number[]} keys seconds
+   * @param {number} time
+   */
+  showTime(keys, time) {
+    /** @type {HTMLInputElement} */ ($('time')).value = String(time);
+    $('time-label').textContent = `${time.toFixed(2)} s · ${keys.length} key${keys.length === 1 ? '' : 's'}`;
     button('unkey').disabled = !keys.some((k) => Math.abs(k - time) < 0.03);
   }
 
