@@ -24,6 +24,7 @@ from rigkit.core.mesh import Mesh
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.topology import is_closed_manifold
 from rigkit.sketch.part import Part, SketchParams
+from rigkit.sketch.skeleton_edit import split_edge
 from rigkit.sketch.surface import grow_ring, smooth_vertices
 from rigkit.sketch.weights import local_heat
 
@@ -44,12 +45,7 @@ def _split_target(A: Part, WA, e: int, t: float):
     """
     C, BE = A.skeleton.C, A.skeleton.BE
     a, c = BE[e]
-    x = C[a] + t * (C[c] - C[a])
-    C2 = np.vstack([C, x])
-    j = len(C)
-    BE2 = BE.copy()
-    BE2[e] = (a, j)
-    BE2 = np.vstack([BE2, [[j, c]]])
+    C2, BE2, j = split_edge(C, BE, e, t)
     d = C[c] - C[a]
     u = (A.mesh.V - C[a]) @ d / (d @ d)
     f = np.clip((u - t) / 0.2 + 0.5, 0.0, 1.0)

@@ -33,6 +33,19 @@ def collapse_edges(C, BE, b):
     return C, remap[BE]
 
 
+def split_edge(C, BE, b, t: float):
+    """Joints and bones with bone ``b`` split at fraction ``t`` by a new joint (last), the far half a new bone (last).
+
+    Returns ``(C, BE, j)``, ``j`` the new joint.
+    """
+    a, c = BE[b]
+    C = np.vstack([C, C[a] + t * (C[c] - C[a])])
+    j = len(C) - 1
+    BE = BE.copy()
+    BE[b] = (a, j)
+    return C, np.vstack([BE, [[j, c]]]), j
+
+
 def collapse_bone(part: Part, b: int) -> Part:
     """The part with bone ``b`` collapsed (its joints merged at the midpoint), weights recomputed."""
     sk = part.skeleton
@@ -48,12 +61,7 @@ def split_bone(part: Part, b: int, t: float = 0.5) -> Part:
     a, c = sk.BE[b]
     if min(t, 1.0 - t) * float(np.linalg.norm(sk.C[c] - sk.C[a])) < 1e-6:
         raise InputError(f"t = {t:g} is too close to an end of the bone: a piece would have no length", "split_bone")
-    new = sk.C[a] + t * (sk.C[c] - sk.C[a])
-    C = np.vstack([sk.C, new])
-    j = len(C) - 1
-    BE = sk.BE.copy()
-    BE[b] = (a, j)
-    BE = np.vstack([BE, [[j, c]]])
+    C, BE, _ = split_edge(sk.C, sk.BE, b, t)
     return _reweighted(part, C, BE)
 
 
