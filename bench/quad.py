@@ -243,6 +243,15 @@ def deformation(X, polys, V, F, W, skel, pose_sets: dict) -> dict:
     return out
 
 
+def measured_quad_mesh(mesh, raw, params, W, skel, pose_sets):
+    """``quad_mesh(mesh, raw, params)``: its time, :func:`polygon_quality` and :func:`deformation` under ``pose_sets``."""
+    t = time.perf_counter()
+    q = quad_mesh(mesh, raw, params)
+    tm = time.perf_counter() - t
+    polys = [list(x) for x in q.QF]
+    return tm, polygon_quality(q.V, polys, mesh.V, mesh.F), deformation(q.V, polys, mesh.V, mesh.F, W, skel, pose_sets)
+
+
 def cases(only):
     arm = DATA / "rigs" / "arm"
     dil = DATA / "rigs" / "armadillo"

@@ -12,15 +12,14 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench/quad.py's measures
 
-from quad import cases, deformation, joint_poses, polygon_quality  # noqa: E402
+from quad import cases, joint_poses, measured_quad_mesh  # noqa: E402
 
 from rigkit.field import compute_rig_field  # noqa: E402
-from rigkit.field.quad import QuadParams, quad_mesh  # noqa: E402
+from rigkit.field.quad import QuadParams  # noqa: E402
 from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
 
 
@@ -40,12 +39,9 @@ def main(argv=None) -> int:
         for count in args.counts:
             for how in args.pure_quad:
                 for rounds in (0, args.rounds):
-                    t = time.perf_counter()
-                    q = quad_mesh(mesh, field.raw, QuadParams(faces=count, pure_quad=how, valence_cleanup=rounds))
-                    tm = time.perf_counter() - t
-                    polys = [list(x) for x in q.QF]
-                    s = polygon_quality(q.V, polys, mesh.V, mesh.F)
-                    d = deformation(q.V, polys, mesh.V, mesh.F, field.W, skel, poses)
+                    tm, s, d = measured_quad_mesh(mesh, field.raw, QuadParams(faces=count, pure_quad=how,
+                                                                              valence_cleanup=rounds),
+                                                  field.W, skel, poses)
                     print(f"| {name} | {count} | {how} | {rounds} | {s['quads']} | {s['irregular']} | "
                           f"{s['angle_dev']:.2f} | {s['sj_min']:.2f} | {s['inverted']} | {tm:.1f} | {d['dqs']:.2f} |",
                           flush=True)

@@ -152,3 +152,15 @@ def test_coarse_input_is_subdivided_first():
     q = quad_mesh(mesh, field.raw, QuadParams(faces=800))
     assert q.subdivided >= 1
     check_valid(q, 800)
+
+
+def test_relaxation_squares_the_quads_and_turns_them_onto_the_field(capsule_case):
+    """``relax``: squaring lowers the corner deviation; turning the squares onto the field lowers the quads' deviation from it."""
+    mesh, _, field = capsule_case
+    runs = {}
+    for relax, align in ((0, 0.0), (30, 0.0), (30, 1.0)):
+        q = quad_mesh(mesh, field.raw, QuadParams(faces=600, relax=relax, relax_align=align))
+        check_valid(q, 600)
+        runs[relax, align] = q.stats
+    assert runs[30, 0.0]["angle_deviation_mean_deg"] < 0.9 * runs[0, 0.0]["angle_deviation_mean_deg"]
+    assert runs[30, 1.0]["field_deviation_mean_deg"] < runs[30, 0.0]["field_deviation_mean_deg"]

@@ -54,6 +54,13 @@ class QuadParams(Params):
         Rounds of edge rotations on the pure-quad mesh before the smoothing
         (:mod:`rigkit.field.quad.cleanup`: each lowers ``sum |valence - 4|``
         and folds no quad); 0 turns the clean-up off.
+    relax : int
+        Shape-relaxation steps after the smoothing: each quad is pulled
+        towards its best-fit square (:mod:`rigkit.field.quad.relax`),
+        projected onto the input, folding nothing; 0 turns it off.
+    relax_align : float
+        How far (0..1) the relaxation's squares are turned onto the field's
+        directions (0: squared up only).
     """
 
     faces: int = 5000
@@ -66,6 +73,8 @@ class QuadParams(Params):
     strain_kappa: float = 0.05
     pure_quad: str = "split"
     valence_cleanup: int = 0
+    relax: int = 30
+    relax_align: float = 0.5
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -78,6 +87,8 @@ class QuadParams(Params):
         check_number("calibration_steps", self.calibration_steps, lo=1, hi=20)
         check_number("iterations", self.iterations, lo=1, hi=1000)
         check_number("smoothing", self.smoothing, lo=0, hi=100)
+        check_number("relax", self.relax, lo=0, hi=500, integer=True)
+        check_number("relax_align", self.relax_align, lo=0, hi=1)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
         check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))

@@ -52,6 +52,7 @@ from rigkit.field.quad.extract import (
 from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
+from rigkit.field.quad.relax import square_targets
 from rigkit.field.quad.strain import blend_with_field, strain_crosses
 from rigkit.field.quad.tjoin import pure_quads
 from rigkit.skinning import compute_weights
@@ -179,14 +180,21 @@ def midpoint_subdivide(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.nda
     return np.concatenate([V, Vm]), F2, np.tile(np.arange(m), 4)
 
 
-def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None) -> np.ndarray:
-    """Tangential uniform-Laplacian smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
+def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, relax: int = 0, align: float = 0.0,
+                      raw=None) -> np.ndarray:
+    """Tangential smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
 
-    A step is kept only where it folds no quad (scaled Jacobian stays > 0.05
-    at every corner of the quads around a vertex); vertices of quads it would
-    fold keep their previous position. Then :func:`snap_features` puts back
-    tips the smoothing rounded off, and quads still folded (thin parts, where
-    a projection lands on the wrong side) are untangled by :func:`untangle`.
+    First ``steps`` uniform-Laplacian steps; then :func:`snap_features`
+    puts back tips the smoothing rounded off; then ``relax`` steps towards
+    the field-turned squares of :func:`~rigkit.field.quad.relax.square_targets`
+    (``align``, ``raw``: the turn and the field on ``(V, F)``), the snapped
+    tips held. A step is kept only where it folds no quad (scaled Jacobian
+    stays > :data:`FOLD` at every corner of the quads around a vertex; a
+    relaxation step must also not take a quad's smallest one below
+    min(:data:`SNAP_KEEP`, what it was)); vertices of quads it would spoil
+    keep their previous position. Quads still folded
+    (thin parts, where a projection lands on the wrong side) are then
+    untangled by :func:`untangle`.
     ``tree``: :func:`~rigkit.field.quad.metrics.surface_tree` of ``(V, F)``
     when the caller has one.
     """
@@ -200,25 +208,42 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None) -> 
     deg = np.maximum(np.asarray(Aj.sum(1)).ravel(), 1.0)
     _, f, X = closest_points(V, F, X, tree)
 
-    def folded_vertices(Y):
-        _, sj = corner_measures(Y, QF, surface_normals_at(V, F, Y, QF, tree))
-        hold = np.zeros(n, bool)
-        hold[QF[sj.min(axis=1) <= FOLD].ravel()] = True
-        return hold
+    def quad_quality(Y):  # each quad's smallest corner scaled Jacobian
+        return corner_measures(Y, QF, surface_normals_at(V, F, Y, QF, tree))[1].min(axis=1)
 
-    for _ in range(steps):
-        before = folded_vertices(X)
-        FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
-        L = Aj @ X / deg[:, None] - X
-        _, f2, Y = closest_points(V, F, X + rate * project_tangent(L, FN), tree)
-        for _ in range(8):  # keep a step only where it folds nothing new
-            hold = folded_vertices(Y) & ~before & np.any(Y != X, axis=1)
-            if not hold.any():
-                break
-            Y[hold] = X[hold]
-            f2[hold] = f[hold]
-        X, f = Y, f2
-    X = snap_features(X, QF, V, F, tree)
+    def vertices_of(bad):
+        out = np.zeros(n, bool)
+        out[QF[bad].ravel()] = True
+        return out
+
+    def guarded_steps(X, f, count, goal_of, pinned, keep=None):
+        """``count`` steps towards ``goal_of(X)``. A vertex stays where a step would fold one of its quads
+        (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
+        take one below min(keep, what it was)."""
+        for _ in range(count):
+            q0 = quad_quality(X)
+            FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
+            _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X) - X, FN), tree)
+            Y[pinned], f2[pinned] = X[pinned], f[pinned]
+            for _ in range(8):  # keep a step only where it spoils nothing
+                q1 = quad_quality(Y)
+                if keep is None:
+                    hold = vertices_of(q1 <= FOLD) & ~vertices_of(q0 <= FOLD)
+                else:
+                    hold = vertices_of(q1 < np.minimum(keep, q0) - 1e-12)
+                hold &= np.any(Y != X, axis=1)
+                if not hold.any():
+                    break
+                Y[hold] = X[hold]
+                f2[hold] = f[hold]
+            X, f = Y, f2
+        return X, f
+
+    X, f = guarded_steps(X, f, steps, lambda Y: Aj @ Y / deg[:, None], np.zeros(n, bool))
+    snapped = snap_features(X, QF, V, F, tree)
+    pinned = np.any(snapped != X, axis=1)  # tips put back stay where they are
+    f = closest_points(V, F, snapped, tree)[1] if relax else f
+    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), pinned, keep=SNAP_KEEP)
     return untangle(X, QF, V, F, Aj, deg, tree)
 
 
@@ -454,7 +479,7 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
                 VN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
                 QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
-            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree)
+            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax, align=params.relax_align, raw=raw)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
         return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
