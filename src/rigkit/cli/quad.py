@@ -37,6 +37,9 @@ def register(sub):
                    help="a sample pose (DMAT, 4 values per bone) the mesh will be animated with; repeat it. Near "
                         "the joints the quads then follow the directions in which the skin stretches under these "
                         "poses (blended with the rig field)")
+    p.add_argument("--bend-poses", type=float, metavar="DEG",
+                   help="when the animation's poses are not known: sample poses bending every main joint by +-DEG "
+                        "about two axes across its bone (e.g. 60), with or instead of --pose")
     add_settings(p, "QuadParams (faces, edge_length, tolerance, calibration_steps, iterations, smoothing, "
                     "strain_kappa)")
     p.add_argument("--glb", metavar="OUT.glb", help="also write the quad mesh skinned (weights computed on it)")
@@ -74,10 +77,13 @@ def run(args) -> int:
             if args.field:
                 raw = read_rawfield(args.field)
             poses = [read_pose(p, skel.n_bones) for p in args.pose or []]
+            if args.bend_poses is not None and not 0 < args.bend_poses <= 180:
+                raise InputError(f"--bend-poses must be an angle in (0, 180] degrees, got {args.bend_poses:g}",
+                                 "--bend-poses")
         with prog.step("field and quads"):
             res = rig_quad_mesh(mesh, skel, raw=raw, W=W, skinning=args.skinning, params=params,
                                 field_source=args.field, skin_result=bool(args.glb), poses=poses or None,
-                                progress=prog)
+                                bend_deg=args.bend_poses, progress=prog)
         with prog.step("output"):
             qmesh = res.quad.mesh()
             write_mesh(outs.stage(obj), qmesh)

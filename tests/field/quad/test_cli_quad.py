@@ -118,3 +118,20 @@ def test_quad_outputs_are_checked_before_any_work_and_written_together(tmp_path)
                         "--json", str(tmp_path), "--quiet"], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "--json" in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
     assert sorted(x.name for x in tmp_path.iterdir()) == []
+
+
+def test_quad_command_with_blind_bend_poses(tmp_path, capsule_files):
+    """``--bend-poses DEG``: sample poses made from the rig (each main joint bent both ways about two axes)."""
+    d = capsule_files
+    st = tmp_path / "q.json"
+    rc = main(["quad", str(d / "capsule.obj"), str(d / "capsule.tgf"), "--field", str(d / "capsule.rawfield"),
+               "--skinning", "heat", "--bend-poses", "60", "--faces", "600",
+               "-o", str(tmp_path / "q.obj"), "--json", str(st), "--quiet"])
+    assert rc == 0
+    stats = json.loads(st.read_text())
+    assert stats["alignment"] == "rig field + strain under sample poses" and stats["strain_faces"] > 0
+    assert stats["closed_manifold"] and stats["inverted_quads"] == 0
+    rc, err = run_cli(["quad", str(d / "capsule.obj"), str(d / "capsule.tgf"), "--bend-poses", "0",
+                       "-o", str(tmp_path / "x.obj"), "--quiet"])
+    assert rc == 2 and err.count("\n") == 1 and "--bend-poses" in err, err
+    assert not (tmp_path / "x.obj").exists()

@@ -53,7 +53,7 @@ from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stat
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.relax import square_targets
-from rigkit.field.quad.strain import blend_with_field, strain_crosses
+from rigkit.field.quad.strain import bend_poses, blend_with_field, strain_crosses
 from rigkit.field.quad.tjoin import pure_quads
 from rigkit.skinning import compute_weights
 
@@ -516,7 +516,7 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
 
 def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning: str = "bbw",
                   field_params: FieldParams | None = None, params: QuadParams | None = None,
-                  field_source=None, skin_result: bool = False, poses=None,
+                  field_source=None, skin_result: bool = False, poses=None, bend_deg: float | None = None,
                   progress: ProgressFn = None) -> RigQuadResult:
     """Rig-guided quad mesh: the field (computed, or given as ``raw``), the quads, optionally their skinning weights.
 
@@ -546,6 +546,11 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
         Sample poses (relative bone quaternions, :func:`rigkit.skinning.deform.read_pose`,
         :func:`rigkit.field.quad.strain.bend_poses`) for the deformation-aware
         alignment; the strain is that of LBS and DQS with the field's weights.
+    bend_deg : float, optional
+        Also (or, without ``poses``, only) the blind sample poses of
+        :func:`rigkit.field.quad.strain.bend_poses`: every main joint bent
+        by ``+-bend_deg`` about two axes across its bone, for when the
+        animation's poses are not known.
     progress : callable(str), optional
 
     Returns
@@ -562,12 +567,13 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
                                           progress=progress)
             raw = field_res.raw
     strain_share = None
-    if poses:
+    if poses or bend_deg:
         with st.stage("strain"):
             params = QuadParams() if params is None else params
             if W is None:
                 W = field_res.W if field_res is not None else compute_weights(mesh, skeleton, skinning,
                                                                               progress=progress).W
+            poses = list(poses or []) + (bend_poses(skeleton, W, bend_deg, axes=2) if bend_deg else [])
             zs = strain_crosses(mesh.V, mesh.F, W, skeleton, poses)
             raw, strain_share = blend_with_field(mesh.V, mesh.F, raw, zs, params.strain_kappa)
     with st.stage("quad"):
