@@ -164,3 +164,37 @@ def test_relaxation_squares_the_quads_and_turns_them_onto_the_field(capsule_case
         runs[relax, align] = q.stats
     assert runs[30, 0.0]["angle_deviation_mean_deg"] < 0.9 * runs[0, 0.0]["angle_deviation_mean_deg"]
     assert runs[30, 1.0]["field_deviation_mean_deg"] < runs[30, 0.0]["field_deviation_mean_deg"]
+
+
+def test_smoothing_keeps_the_input_covered(capsule_case):
+    """``keep_detail``: no smoothing or relaxation step leaves an input vertex farther than that many quad edges
+    from the quad mesh (or farther than it was), where no quad was folded."""
+    from rigkit.core.topology import fan_triangulate
+    from rigkit.field.quad.metrics import closest_points, corner_measures, surface_normals_at
+    from rigkit.field.quad.pipeline import smooth_on_surface
+
+    mesh, _, field = capsule_case
+    V, F = mesh.V, mesh.F
+    raw = quad_mesh(mesh, field.raw, QuadParams(faces=600, smoothing=0, relax=0, keep_detail=0))
+    X0, QF = raw.V, raw.QF
+    assert corner_measures(X0, QF, surface_normals_at(V, F, X0, QF))[1].min() > 0.05  # nothing exempt
+    T, _ = fan_triangulate(QF)
+    h = np.linalg.norm(X0[QF] - X0[np.roll(QF, -1, axis=1)], axis=2).mean()
+    before = np.sqrt(closest_points(X0, T, V)[0])
+    for detail in (0.1, 0.4):
+        X = smooth_on_surface(X0, QF, V, F, 10, relax=30, align=0.5, raw=field.raw, detail=detail)
+        after = np.sqrt(closest_points(X, T, V)[0])
+        assert (after <= np.maximum(before, detail * h) * (1 + 1e-6)).all()
+        assert np.abs(X - X0).max() > 0.05 * h  # and it did smooth
+
+
+def test_keep_detail_keeps_the_hand_of_the_arm(arm):
+    """On the arm at 2.5k quads the smoothing used to pull the quads off the hand's tip (Hausdorff 1.6 %)."""
+    from rigkit.field import compute_rig_field
+
+    mesh, skel, W = arm
+    field = compute_rig_field(mesh, skel, W=W)
+    on = quad_mesh(mesh, field.raw, QuadParams(faces=2500))
+    off = quad_mesh(mesh, field.raw, QuadParams(faces=2500, keep_detail=0))
+    check_valid(on, 2500)
+    assert on.stats["hausdorff_rel"] < 0.7 * off.stats["hausdorff_rel"]

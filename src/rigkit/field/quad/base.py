@@ -61,6 +61,11 @@ class QuadParams(Params):
     relax_align : float
         How far (0..1) the relaxation's squares are turned onto the field's
         directions (0: squared up only).
+    keep_detail : float
+        A smoothing or relaxation step is not taken where it would leave an
+        input vertex farther than this many mean quad edges from the quad
+        mesh (or farther than it was): thin parts (toes, fingers) keep their
+        quads; 0 turns the guard off.
     """
 
     faces: int = 5000
@@ -75,6 +80,7 @@ class QuadParams(Params):
     valence_cleanup: int = 0
     relax: int = 30
     relax_align: float = 0.5
+    keep_detail: float = 0.4
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -89,6 +95,7 @@ class QuadParams(Params):
         check_number("smoothing", self.smoothing, lo=0, hi=100)
         check_number("relax", self.relax, lo=0, hi=500, integer=True)
         check_number("relax_align", self.relax_align, lo=0, hi=1)
+        check_number("keep_detail", self.keep_detail, lo=0, hi=10)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
         check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))

@@ -181,7 +181,7 @@ def midpoint_subdivide(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.nda
 
 
 def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, relax: int = 0, align: float = 0.0,
-                      raw=None) -> np.ndarray:
+                      raw=None, detail: float = 0.0) -> np.ndarray:
     """Tangential smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
 
     First ``steps`` uniform-Laplacian steps; then :func:`snap_features`
@@ -192,7 +192,9 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     stays > :data:`FOLD` at every corner of the quads around a vertex; a
     relaxation step must also not take a quad's smallest one below
     min(:data:`SNAP_KEEP`, what it was)); vertices of quads it would spoil
-    keep their previous position. Quads still folded
+    keep their previous position, and so do those whose step would leave an
+    input vertex farther than ``detail`` mean quad edges from the quad mesh
+    (or farther than it was; thin parts keep their quads). Quads still folded
     (thin parts, where a projection lands on the wrong side) are then
     untangled by :func:`untangle`.
     ``tree``: :func:`~rigkit.field.quad.metrics.surface_tree` of ``(V, F)``
@@ -216,26 +218,42 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
         out[QF[bad].ravel()] = True
         return out
 
+    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    Tq, owner = fan_triangulate(QF)
+
     def guarded_steps(X, f, count, goal_of, pinned, keep=None):
         """``count`` steps towards ``goal_of(X)``. A vertex stays where a step would fold one of its quads
         (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
-        take one below min(keep, what it was)."""
+        take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
+        is on a folded quad. A step that does not settle in 8 rounds of holding is not taken."""
         for _ in range(count):
             q0 = quad_quality(X)
+            folded0 = vertices_of(q0 <= FOLD)
             FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
             _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X) - X, FN), tree)
             Y[pinned], f2[pinned] = X[pinned], f[pinned]
+            if detail > 0:  # input vertices a step could leave farther than detail * h from the quads
+                d0, c0, _ = closest_points(X, Tq, V)
+                # a distance can grow by no more than the move of the closest quad's corners
+                reach = np.linalg.norm(Y - X, axis=1)[QF[owner[c0]]].max(axis=1)
+                risk = np.flatnonzero(np.sqrt(d0) + reach > detail * h)
+                lim = np.maximum(d0[risk], (detail * h) ** 2) * (1.0 + 1e-9)
             for _ in range(8):  # keep a step only where it spoils nothing
                 q1 = quad_quality(Y)
                 if keep is None:
-                    hold = vertices_of(q1 <= FOLD) & ~vertices_of(q0 <= FOLD)
+                    hold = vertices_of(q1 <= FOLD) & ~folded0
                 else:
                     hold = vertices_of(q1 < np.minimum(keep, q0) - 1e-12)
+                if detail > 0 and len(risk):
+                    lost = closest_points(Y, Tq, V[risk])[0] > lim
+                    hold |= vertices_of(owner[c0[risk[lost]]]) & ~folded0  # unfolding comes first
                 hold &= np.any(Y != X, axis=1)
                 if not hold.any():
                     break
                 Y[hold] = X[hold]
                 f2[hold] = f[hold]
+            else:  # did not settle: skip the step
+                Y, f2 = X, f
             X, f = Y, f2
         return X, f
 
@@ -479,7 +497,8 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
                 VN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
                 QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
-            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax, align=params.relax_align, raw=raw)
+            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax, align=params.relax_align, raw=raw,
+                                  detail=params.keep_detail)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
         return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
