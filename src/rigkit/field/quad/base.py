@@ -183,6 +183,26 @@ def rosy4_average(Q: np.ndarray, target: np.ndarray, NT: np.ndarray, weight: np.
     return np.cos(th)[:, None] * B1 + np.sin(th)[:, None] * B2
 
 
+def lookup_edge_points(edge_points, a: np.ndarray, b: np.ndarray, n: int, default: np.ndarray) -> np.ndarray:
+    """The points stored for the undirected edges ``(a, b)``, ``default`` (rows) for edges without one.
+
+    ``edge_points = (keys, positions)``: keys ``min * n + max``, sorted.
+
+    Examples
+    --------
+    >>> pts = (np.array([0 * 3 + 1]), np.array([[0.5, 0.1, 0.0]]))
+    >>> lookup_edge_points(pts, np.array([1, 1]), np.array([0, 2]), 3, np.zeros((2, 3))).tolist()
+    [[0.5, 0.1, 0.0], [0.0, 0.0, 0.0]]
+    """
+    k, pos = edge_points
+    key = np.minimum(a, b) * n + np.maximum(a, b)
+    at = np.clip(np.searchsorted(k, key), 0, max(len(k) - 1, 0))
+    found = k[at] == key if len(k) else np.zeros(len(key), bool)
+    out = np.array(default, dtype=np.float64, copy=True)
+    out[found] = pos[at[found]]
+    return out
+
+
 def polygon_defects(P: np.ndarray, n: int) -> dict:
     """Where a pure polygon mesh (all faces of one width) fails to be a closed, oriented 2-manifold.
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from rigkit.core.topology import graph_components, half_edges
-from rigkit.field.quad.base import normalized, polygon_defects, project_tangent, rosy4_average
+from rigkit.field.quad.base import lookup_edge_points, normalized, polygon_defects, project_tangent, rosy4_average
 from rigkit.field.quad.position import middle_point, unique_edges
 
 
@@ -505,10 +505,7 @@ def catmull_clark_split(polys: list, P: np.ndarray, edge_points=None, centers=No
     ne = len(ukey)
     Xe = 0.5 * (P[ukey // nq] + P[ukey % nq])
     if edge_points is not None:
-        k, pos = edge_points
-        at = np.clip(np.searchsorted(k, ukey), 0, max(len(k) - 1, 0))
-        found = k[at] == ukey if len(k) else np.zeros(ne, bool)
-        Xe[found] = pos[at[found]]
+        Xe = lookup_edge_points(edge_points, ukey // nq, ukey % nq, nq, Xe)
     out = []
     off_side, off_face = 0, 0
     for p, d in polys:

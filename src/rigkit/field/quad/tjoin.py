@@ -37,6 +37,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
+from rigkit.field.quad.base import lookup_edge_points
+
 #: matching candidates per odd face (its nearest odd faces by strip distance); doubled while a face is left unmatched
 NEAREST = 12
 
@@ -258,11 +260,7 @@ def pure_quads(polys: list, P: np.ndarray, edge_points=None, centers=None) -> tu
     ea, eb = he["a"][rep[me]], he["b"][rep[me]]
     Xe = 0.5 * (P[ea] + P[eb])
     if edge_points is not None and len(me):
-        k, pos = edge_points
-        key = np.minimum(ea, eb) * n + np.maximum(ea, eb)
-        at = np.clip(np.searchsorted(k, key), 0, max(len(k) - 1, 0))
-        found = k[at] == key if len(k) else np.zeros(len(key), bool)
-        Xe[found] = pos[at[found]]
+        Xe = lookup_edge_points(edge_points, ea, eb, n, Xe)
     if centers is None:
         centers = [P[p].mean(axis=1) if len(p) else np.zeros((0, 3)) for p in polys]
     X = [P, Xe]
