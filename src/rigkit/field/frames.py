@@ -87,16 +87,29 @@ def face_frames(V: np.ndarray, F: np.ndarray) -> FaceFrames:
     Returns
     -------
     FaceFrames
+        A zero-area face gets a zero normal (and a zero frame where its first
+        edge has zero length), never NaN.
+
+    Examples
+    --------
+    >>> fr = face_frames(np.array([[0.0, 0, 0], [2, 0, 0], [0, 1, 0], [4, 0, 0]]), np.array([[0, 1, 2], [0, 1, 3]]))
+    >>> fr.N.tolist(), fr.B2[1].tolist(), fr.area.tolist()
+    ([[0.0, 0.0, 1.0], [0.0, 0.0, 0.0]], [0.0, 0.0, 0.0], [1.0, 0.0])
     """
     V = np.asarray(V, dtype=np.float64)
     e1 = V[F[:, 1]] - V[F[:, 0]]
     e2 = V[F[:, 2]] - V[F[:, 0]]
     n = np.cross(e1, e2)
     nn = np.linalg.norm(n, axis=1)
-    N = n / nn[:, None]
-    B1 = e1 / np.linalg.norm(e1, axis=1)[:, None]
+    N = _unit_rows(n, nn)
+    B1 = _unit_rows(e1, np.linalg.norm(e1, axis=1))
     B2 = np.cross(N, B1)
     return FaceFrames(B1=B1, B2=B2, N=N, area=0.5 * nn)
+
+
+def _unit_rows(X: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """Rows of ``X`` divided by ``length``; zero rows (a zero-area face's normal, a zero-length edge) stay zero, not NaN."""
+    return np.divide(X, length[:, None], out=np.zeros_like(X), where=length[:, None] > 0)
 
 
 @dataclass(frozen=True, eq=False)

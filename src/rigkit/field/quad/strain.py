@@ -23,6 +23,7 @@ import numpy as np
 
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.transforms import axis_angle_quat
+from rigkit.field.frames import face_frames
 from rigkit.field.quad.base import normalized, tangent_basis
 from rigkit.skinning.deform import pose_vertices
 
@@ -98,27 +99,12 @@ def bend_poses(skeleton: Skeleton, W: np.ndarray, angle_deg: float = 60.0, axes:
     return out
 
 
-def face_frames(V: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Per-face orthonormal tangent frame ``(T1, T2)`` (``T1`` along the first side) and unit normal.
-
-    Examples
-    --------
-    >>> T1, T2, FN = face_frames(np.eye(3) * 2, np.array([[0, 1, 2]]))
-    >>> np.allclose(np.cross(T1, T2), FN)
-    True
-    """
-    e1 = V[F[:, 1]] - V[F[:, 0]]
-    FN = normalized(np.cross(e1, V[F[:, 2]] - V[F[:, 0]]))
-    T1 = normalized(e1)
-    return T1, np.cross(FN, T1), FN
-
-
 def strain_crosses(V: np.ndarray, F: np.ndarray, W: np.ndarray, skeleton: Skeleton, poses,
                    deformers=("lbs", "dqs")) -> np.ndarray:
     """Sum over poses (and deformers) of ``(sigma1 - sigma2) exp(4 i theta)`` per face.
 
     ``theta`` is the principal stretch direction of the skinned deformation
-    in the face's frame (:func:`face_frames`), ``sigma1 >= sigma2`` its
+    in the face's frame (:func:`rigkit.field.frames.face_frames`), ``sigma1 >= sigma2`` its
     principal stretches.
 
     Returns
@@ -138,7 +124,8 @@ def strain_crosses(V: np.ndarray, F: np.ndarray, W: np.ndarray, skeleton: Skelet
     >>> bool(abs(z[0]) < 1e-12)
     True
     """
-    T1, T2, _ = face_frames(V, F)
+    fr = face_frames(V, F)
+    T1, T2 = fr.B1, fr.B2
     e1 = V[F[:, 1]] - V[F[:, 0]]
     e2 = V[F[:, 2]] - V[F[:, 0]]
     R = np.stack([np.stack([(e1 * T1).sum(1), (e1 * T2).sum(1)], 1),
@@ -167,7 +154,7 @@ def strain_crosses(V: np.ndarray, F: np.ndarray, W: np.ndarray, skeleton: Skelet
 
 
 def field_crosses(V: np.ndarray, F: np.ndarray, raw: np.ndarray) -> np.ndarray:
-    """A per-face field (``raw``, (m, k, 3)) as unit ``exp(4 i theta)`` in the frames of :func:`face_frames`.
+    """A per-face field (``raw``, (m, k, 3)) as unit ``exp(4 i theta)`` in the frames of :func:`rigkit.field.frames.face_frames`.
 
     Examples
     --------
@@ -176,7 +163,8 @@ def field_crosses(V: np.ndarray, F: np.ndarray, raw: np.ndarray) -> np.ndarray:
     >>> np.round(z, 6).tolist()
     [(1+0j)]
     """
-    T1, T2, _ = face_frames(V, F)
+    fr = face_frames(V, F)
+    T1, T2 = fr.B1, fr.B2
     x = np.einsum("mkd,md->mk", raw, T1)
     y = np.einsum("mkd,md->mk", raw, T2)
     z4 = (x + 1j * y) ** 4
@@ -206,7 +194,8 @@ def blend_with_field(V: np.ndarray, F: np.ndarray, raw: np.ndarray, zs: np.ndarr
     >>> float(c[0]), bool(np.isclose(np.abs(out[0, 0] @ raw[0].T).max(), 1))
     (0.0, True)
     """
-    T1, T2, _ = face_frames(V, F)
+    fr = face_frames(V, F)
+    T1, T2 = fr.B1, fr.B2
     zf = field_crosses(V, F, raw)
     r = np.abs(zs)
     c = r / (r + kappa)
