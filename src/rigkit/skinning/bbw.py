@@ -500,6 +500,7 @@ def bbw_solve(
     tail: float = TAIL,
     workers: int | None = None,
     progress=None,
+    Q: sp.csc_matrix | None = None,
 ):
     """Bounded biharmonic weights on a tet mesh: our solver.
 
@@ -533,6 +534,9 @@ def bbw_solve(
         Processes solving bones concurrently (default: one per CPU this
         process may use, once there are ``PARALLEL_MIN_FREE`` free
         variables; 1 solves in this process).
+    Q : sparse matrix, optional
+        :func:`biharmonic_operator` of ``(TV, TT)``, when the caller has it
+        (``bbw_weights`` builds it once for all its solves).
 
     Returns
     -------
@@ -548,7 +552,8 @@ def bbw_solve(
     st = Stages(progress)
     st.start("operators")
     N, m = TV.shape[0], bc.shape[1]
-    Q = biharmonic_operator(TV, TT)
+    if Q is None:
+        Q = biharmonic_operator(TV, TT)
     free = np.setdiff1d(np.arange(N), b)
     Qr = Q[free]
     Qff = sp.csc_matrix(Qr[:, free])
@@ -671,11 +676,13 @@ def bbw_weights(
         )
     remap = np.cumsum(keep) - 1
     TTk = remap[TT[keep[TT].all(axis=1)]] if n_islands else TT
+    with st.stage("operators"):  # one operator for every solve and estimate below
+        Q = biharmonic_operator(TV[keep], TTk)
     runs: list = []
 
     def solve(b_, bc_):
         """BBW on the solved part of the tet mesh (every run's stats kept in ``runs``)."""
-        opts = dict(tol=tol, max_iter=max_iter, workers=workers, progress=progress)
+        opts = dict(tol=tol, max_iter=max_iter, workers=workers, progress=progress, Q=Q)
         if not n_islands:
             Wf, s_ = bbw_solve(TV, TT, b_, bc_, **opts)
         else:
@@ -684,14 +691,10 @@ def bbw_weights(
         runs.append(s_)
         return Wf, s_
 
-    cache: dict = {}
-
     def estimate(b_, bc_):
         """Unconstrained biharmonic weights for ``b_``, ``bc_`` (bounds ignored): one factorisation, all columns."""
-        if "Q" not in cache:
-            cache["Q"] = biharmonic_operator(TV[keep], TTk)
         Wf = np.zeros((len(TV), bc_.shape[1]))
-        Wf[keep] = solve_constrained(cache["Q"], None, remap[b_], bc_, what="biharmonic system")
+        Wf[keep] = solve_constrained(Q, None, remap[b_], bc_, what="biharmonic system")
         return Wf
 
     W, stats = solve(b, bc)
@@ -711,10 +714,12 @@ def bbw_weights(
     if not all(r["converged"] for r in runs):
         warnings.append("BBW active set did not converge within max_iter; weights are approximate")
     timings = st.finish()
-    for k in ("operators", "unconstrained", "bounds"):
+    built = timings["operators"]  # Q, once; the solve adds its blocks of it
+    timings["operators"] = built + stats["operators"]
+    for k in ("unconstrained", "bounds"):
         timings[k] = stats[k]
-    timings["solve"] = stats["total"]
-    timings["total"] = timings["tetrahedralize"] + stats["total"]
+    timings["solve"] = built + stats["total"]
+    timings["total"] = timings["tetrahedralize"] + timings["solve"]
     if capsules["capsule_bones"]:  # the geometry, the estimates and the repeated solves
         timings["capsules"] = t_capsules
         timings["total"] += t_capsules
