@@ -261,7 +261,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     snapped = snap_features(X, QF, V, F, tree)
     pinned = np.any(snapped != X, axis=1)  # tips put back stay where they are
     f = closest_points(V, F, snapped, tree)[1] if relax else f
-    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), pinned, keep=SNAP_KEEP)
+    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), pinned,
+                         keep=SNAP_KEEP)
     return untangle(X, QF, V, F, Aj, deg, tree)
 
 
@@ -497,8 +498,8 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
                 VN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
                 QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
-            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax, align=params.relax_align, raw=raw,
-                                  detail=params.keep_detail)
+            X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax,
+                                  align=params.relax_align, raw=raw, detail=params.keep_detail)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
         return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 

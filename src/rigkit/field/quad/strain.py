@@ -104,7 +104,7 @@ def strain_crosses(V: np.ndarray, F: np.ndarray, W: np.ndarray, skeleton: Skelet
     """Sum over poses (and deformers) of ``(sigma1 - sigma2) exp(4 i theta)`` per face.
 
     ``theta`` is the principal stretch direction of the skinned deformation
-    in the face's frame (:func:`rigkit.field.frames.face_frames`), ``sigma1 >= sigma2`` its
+    in the face's frame (:func:`~rigkit.field.frames.face_frames`), ``sigma1 >= sigma2`` its
     principal stretches.
 
     Returns
@@ -154,7 +154,9 @@ def strain_crosses(V: np.ndarray, F: np.ndarray, W: np.ndarray, skeleton: Skelet
 
 
 def field_crosses(V: np.ndarray, F: np.ndarray, raw: np.ndarray) -> np.ndarray:
-    """A per-face field (``raw``, (m, k, 3)) as unit ``exp(4 i theta)`` in the frames of :func:`rigkit.field.frames.face_frames`.
+    """A per-face field (``raw``, (m, k, 3)) as unit ``exp(4 i theta)`` in the faces' frames.
+
+    The frames are those of :func:`~rigkit.field.frames.face_frames`.
 
     Examples
     --------
