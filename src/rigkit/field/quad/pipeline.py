@@ -226,8 +226,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
         (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
         take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
         is on a folded quad. A step that does not settle in 8 rounds of holding is not taken."""
+        q0 = quad_quality(X) if count else None
         for _ in range(count):
-            q0 = quad_quality(X)
             folded0 = vertices_of(q0 <= FOLD)
             FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
             _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X) - X, FN), tree)
@@ -249,6 +249,7 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
                     hold |= vertices_of(owner[c0[risk[lost]]]) & ~folded0  # unfolding comes first
                 hold &= np.any(Y != X, axis=1)
                 if not hold.any():
+                    q0 = q1  # the next step starts from Y
                     break
                 Y[hold] = X[hold]
                 f2[hold] = f[hold]
