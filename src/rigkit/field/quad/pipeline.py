@@ -37,7 +37,7 @@ from rigkit.core.skeleton import Skeleton
 from rigkit.core.topology import connected_components, fan_triangulate, is_closed_manifold
 from rigkit.field.pipeline import FieldResult, compute_rig_field
 from rigkit.field.polyvector import FieldParams
-from rigkit.field.quad.base import QuadParams, normalized, project_tangent
+from rigkit.field.quad.base import QuadParams, lookup_edge_points, normalized, project_tangent
 from rigkit.field.quad.cleanup import rotate_edges
 from rigkit.field.quad.extract import (
     catmull_clark_split,
@@ -475,7 +475,7 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             nq = len(P)
 
             def edge_point(x, y):  # the fine edge point between clusters x and y (a quad's diagonal, a pentagon's seam)
-                return epos[np.clip(np.searchsorted(ek, np.minimum(x, y) * nq + np.maximum(x, y)), 0, len(ek) - 1)]
+                return lookup_edge_points((ek, epos), x, y, nq, 0.5 * (P[x] + P[y]))
 
             tc = Vf[Ff[first_face(tris, Ff, lab)]].mean(axis=1)
             centres = [edge_point(quads[:, 0], quads[:, 2]), tc, edge_point(pentas[:, 0], pentas[:, 2])]
