@@ -101,12 +101,9 @@ def rotation_candidates(X, QF, VN, floor: float = SJ_FLOOR, min_gain: int = 1) -
 
     u, v = H[:, 3], H[:, 0]
     lose = cost(val[u] - 1) - cost(val[u]) + cost(val[v] - 1) - cost(val[v])
-    old = np.concatenate([A, B])
-    ang0, sj0 = corner_measures(X, old, normalized(VN[old].sum(1)))
     k = len(H)
-    dev0 = 0.5 * (np.abs(ang0[:k] - 90).mean(1) + np.abs(ang0[k:] - 90).mean(1))
-    lim = np.maximum(np.minimum(floor, np.minimum(sj0[:k].min(1), sj0[k:].min(1))), 1e-3)
-    out = []
+    # the cheap tests first, per rotation: corners are measured only where they pass
+    rotations = []
     for p, r in ((1, 4), (2, 5)):  # diagonal H[p] H[p+3]
         N1 = H[:, [p, p + 1, p + 2, p + 3]]
         N2 = H[:, [p + 3, (p + 4) % 6, (p + 5) % 6, p]]
@@ -115,11 +112,26 @@ def rotation_candidates(X, QF, VN, floor: float = SJ_FLOOR, min_gain: int = 1) -
         dk = np.minimum(x, y) * n + np.maximum(x, y)
         pos = np.clip(np.searchsorted(ekeys, dk), 0, len(ekeys) - 1)
         fresh = ekeys[pos] != dk
-        new = np.concatenate([N1, N2])
+        cheap = distinct & fresh & (val[u] >= 4) & (val[v] >= 4) & (gain >= min_gain)
+        rotations.append((cheap, gain, N1, N2))
+    rows = np.flatnonzero(rotations[0][0] | rotations[1][0])
+    old = np.concatenate([A[rows], B[rows]])
+    ang0, sj0 = corner_measures(X, old, normalized(VN[old].sum(1)))
+    kr = len(rows)
+    dev0 = np.zeros(k)
+    dev0[rows] = 0.5 * (np.abs(ang0[:kr] - 90).mean(1) + np.abs(ang0[kr:] - 90).mean(1))
+    lim = np.zeros(k)
+    lim[rows] = np.maximum(np.minimum(floor, np.minimum(sj0[:kr].min(1), sj0[kr:].min(1))), 1e-3)
+    out = []
+    for cheap, gain, N1, N2 in rotations:
+        at = np.flatnonzero(cheap)
+        ka = len(at)
+        new = np.concatenate([N1[at], N2[at]])
         ang, sj = corner_measures(X, new, normalized(VN[new].sum(1)))
-        sjmin = np.minimum(sj[:k].min(1), sj[k:].min(1))
-        dev = 0.5 * (np.abs(ang[:k] - 90).mean(1) + np.abs(ang[k:] - 90).mean(1))
-        good = distinct & fresh & (val[u] >= 4) & (val[v] >= 4) & (gain >= min_gain) & (sjmin > lim)
+        good = np.zeros(k, bool)
+        good[at] = np.minimum(sj[:ka].min(1), sj[ka:].min(1)) > lim[at]
+        dev = np.zeros(k)
+        dev[at] = 0.5 * (np.abs(ang[:ka] - 90).mean(1) + np.abs(ang[ka:] - 90).mean(1))
         out.append((good, gain, dev0 - dev, np.stack([N1, N2], 1)))
     (g1, gain1, d1, n1), (g2, gain2, d2, n2) = out
     # the better of the two rotations per edge: more irregularity removed, then better corners
