@@ -30,9 +30,11 @@ libigl's bbw runs on it only with ``--armadillo-igl``: it took 1470 s here
 
 The previous BBW solver is the baseline measured in the same run: the
 ``bbw.py`` of commit ``--baseline`` (default :data:`BASELINE`, the solver
-before the tail truncation), read with ``git show`` into a temporary module
-and run on the same tet mesh and boundary conditions (``--baseline none``
-skips it). Every rig's BBW is also solved to full convergence (``xtol=0``,
+before MKL, METIS and ``xtol`` 2e-4), read with ``git show`` into a temporary
+module and run on the same tet mesh and boundary conditions, with the
+system's BLAS under its workers (``--baseline none`` skips it). ``bbw_weights
+s`` is the whole of what ``rigkit skin --method bbw`` runs (tet mesh, solve,
+capsule handles where needed; its workers start before TetGen). Every rig's BBW is also solved to full convergence (``xtol=0``,
 ``tol=1e-9``; ``--no-converged`` skips it), and the table gives the largest
 weight difference of ours, of the previous solver and of ``igl.bbw`` to that
 solve, with the active-set steps (all bones) and the KKT residual of ours.
@@ -55,12 +57,10 @@ import scipy.sparse.linalg as spla
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
-#: The commit whose BBW solver is the same-run baseline (the solver before the worker environment and
-#: ordering changes of issue 16's last round).
-BASELINE = "368666c"
-#: The worker environment of that baseline (rigkit.core.parallel before 69e4812), set while it runs:
-#: OpenMP capped only by OMP_NUM_THREADS, glibc's default malloc.
-BASELINE_ENV = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+#: The commit whose BBW solver is the same-run baseline: the solver before MKL under the workers,
+#: the METIS ordering and ``xtol`` 2e-4 (issue 16's last round). It runs with the system's BLAS
+#: (``RIGKIT_WORKER_BLAS=system``), as it did then.
+BASELINE = "9937dcc"
 
 from rigkit.core import parallel  # noqa: E402
 from rigkit.core.operators import cotmatrix, massmatrix  # noqa: E402
@@ -284,22 +284,23 @@ def main(argv=None):
         row["iters"] = int(np.sum(stats["iterations"]))
         row["kkt"] = max(stats["kkt_residual"])
         row["bbw_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(Ws, 1).tolist()))
-        if row["bbw_nodom"]:  # plain BBW leaves bones without a region: what the capsule handles of bbw_weights give
-            t0 = time.perf_counter()
-            rc = bbw_weights(mesh, sk)
-            row["capsule_s"] = time.perf_counter() - t0
+        # What a user runs (`rigkit skin --method bbw`): every stage, the workers started before TetGen,
+        # and the capsule handles where plain BBW leaves a bone without a region.
+        t0 = time.perf_counter()
+        rc = bbw_weights(mesh, sk)
+        row["weights_s"] = time.perf_counter() - t0
+        if row["bbw_nodom"]:
             row["capsule_bones"] = sorted(rc.info.get("capsule_bones", {}))
             row["capsule_nodom"] = sorted(set(range(sk.n_bones)) - set(np.argmax(rc.W, 1).tolist()))
         print(f"[{name}] bbw tet {row['tet']:.2f}s ({row['tet_n']} verts) solve {row['bbw_solve']:.2f}s, {row['iters']} steps", flush=True)
         if old_solve is not None:
-            env, tun = parallel._SINGLE_THREAD, parallel._WORKER_MALLOC
-            parallel._SINGLE_THREAD, parallel._WORKER_MALLOC = BASELINE_ENV, ""
+            os.environ[parallel.BLAS_ENV] = "system"
             try:
                 t0 = time.perf_counter()
                 Wo, so = old_solve(TV, TT, b, bc)
                 row["old"] = time.perf_counter() - t0
             finally:
-                parallel._SINGLE_THREAD, parallel._WORKER_MALLOC = env, tun
+                del os.environ[parallel.BLAS_ENV]
             row["old_iters"] = int(np.sum(so["iterations"]))
             print(f"[{name}] previous solver {row['old']:.2f}s, {row['old_iters']} steps", flush=True)
         if not args.no_converged:
@@ -339,9 +340,9 @@ def main(argv=None):
             f"{fmt(r.get('speedup'), '.1f') + 'x' if 'speedup' in r else '—'} | {fmt(r.get('diff_raw'), '.1e')} | {pu} |"
         )
     print()
-    print("| rig | tet verts | bbw solve s (steps) | previous solver s (steps) | speed-up | igl.bbw s | speed-up | "
-          "max abs(W - W_converged): ours / previous / igl | KKT residual (ours) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| rig | tet verts | bbw_weights s (all stages) | bbw solve s (steps) | previous solver s (steps) | speed-up | igl.bbw s | "
+          "speed-up | max abs(W - W_converged): ours / previous / igl | KKT residual (ours) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if "bbw_solve" not in r:
             continue
@@ -349,7 +350,7 @@ def main(argv=None):
         up = f"{r['old'] / r['bbw_solve']:.2f}x" if "old" in r else "—"
         iup = f"{r['speedup']:.1f}x" if "speedup" in r else "—"
         dc = " / ".join(fmt(r.get(k), ".1e") for k in ("diff_converged", "old_diff_converged", "igl_diff_converged"))
-        print(f"| {r['rig']} | {r['tet_n']} | {r['bbw_solve']:.1f} ({r['iters']}) | {old} | {up} | {fmt(r.get('igl'), '.1f')} | "
+        print(f"| {r['rig']} | {r['tet_n']} | {r['weights_s']:.1f} | {r['bbw_solve']:.1f} ({r['iters']}) | {old} | {up} | {fmt(r.get('igl'), '.1f')} | "
               f"{iup} | {dc} | {r['kkt']:.1e} |")
     print()
     for r in rows:
@@ -369,7 +370,7 @@ def main(argv=None):
             extra.append(f"active-set steps (all bones) {r['iters']}")
             extra.append(f"bbw bones dominating nowhere: {', '.join(map(str, r['bbw_nodom'])) or 'none'}")
         if "capsule_bones" in r:
-            extra.append(f"with capsule handles (bbw_weights, {r['capsule_s']:.1f} s in all) on bones "
+            extra.append(f"with capsule handles on bones "
                          f"{', '.join(map(str, r['capsule_bones']))}: dominating nowhere "
                          f"{', '.join(map(str, r['capsule_nodom'])) or 'none'}")
         if "diff_converged" in r:

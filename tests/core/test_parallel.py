@@ -7,7 +7,7 @@ import os
 import numpy as np
 import pytest
 
-from rigkit.core.parallel import WorkerError, process_map
+from rigkit.core.parallel import BLAS_ENV, WorkerError, WorkerPool, process_map, worker_blas
 
 
 def _scaled_norm(shared, k):
@@ -53,6 +53,48 @@ def test_a_dead_worker_is_reported():
 
 def test_workers_run_one_blas_thread_each():
     assert process_map(_threads, None, range(2), workers=2) == [("1", "1")] * 2
+
+
+def _dgemm_library(shared, k):
+    """The library whose ``dgemm_`` is first in the global scope (what CHOLMOD binds to), or "" if none is global.
+
+    Without a preload, the BLAS that importing CHOLMOD loads is local to it (Python loads
+    extensions with ``RTLD_LOCAL``), so no ``dgemm_`` is global.
+    """
+    import ctypes
+
+    import sksparse.cholmod  # noqa: F401 - loads libcholmod and the BLAS it links
+
+    class DlInfo(ctypes.Structure):
+        _fields_ = [("fname", ctypes.c_char_p), ("fbase", ctypes.c_void_p), ("sname", ctypes.c_char_p), ("saddr", ctypes.c_void_p)]
+
+    libc = ctypes.CDLL(None)
+    try:
+        fn = libc.dgemm_
+    except AttributeError:
+        return ""
+    info = DlInfo()
+    assert libc.dladdr(ctypes.cast(fn, ctypes.c_void_p), ctypes.byref(info))
+    return os.path.basename(info.fname.decode())
+
+
+def test_workers_factorise_with_mkl_where_it_is_installed(monkeypatch):
+    pytest.importorskip("sksparse.cholmod")
+    if not worker_blas():
+        pytest.skip("MKL (rigkit[mkl]) is not installed here")
+    assert all(name.startswith("libmkl_rt") for name in process_map(_dgemm_library, None, range(2), workers=2))
+    assert _dgemm_library(None, 0) == ""  # this process keeps the system BLAS, local to CHOLMOD
+    monkeypatch.setenv(BLAS_ENV, "system")
+    assert process_map(_dgemm_library, None, range(2), workers=2) == ["", ""]
+
+
+def test_a_pool_serves_several_maps_with_their_own_shared_data():
+    with WorkerPool(2) as pool:
+        first = pool.map(_scaled_norm, np.ones(4), range(3))
+        second = pool.map(_scaled_norm, np.arange(4.0), range(3))
+    assert [v for v, _ in first] == [2.0 * k for k in range(3)]
+    assert [v for v, _ in second] == [float(np.linalg.norm(np.arange(4.0) * k)) for k in range(3)]
+    assert os.getpid() not in {p for _, p in first + second}
 
 
 def test_progress_hears_every_finished_item():

@@ -7,7 +7,8 @@ after CHOLMOD has run hangs the child (libgomp's thread pool does not survive
 ``__main__``, which breaks scripts without a ``__main__`` guard.
 
 So :func:`process_map` starts fresh interpreters (``python -m
-rigkit.core.parallel``) with one BLAS/OpenMP thread each, sends them the
+rigkit.core.parallel``) with one BLAS/OpenMP thread each (MKL's, where it is
+installed: :func:`worker_blas`), sends them the
 shared data once and then one item at a time (whichever worker is free takes
 the next), and collects the results in order. Functions travel by reference
 (pickle), so they must be module-level.
@@ -15,6 +16,7 @@ the next), and collects the results in order. Functions travel by reference
 
 from __future__ import annotations
 
+import glob
 import os
 import pickle
 import queue
@@ -36,6 +38,47 @@ _SINGLE_THREAD = {k: "1" for k in ("OMP_NUM_THREADS", "OMP_THREAD_LIMIT", "OPENB
 #: fresh pages from the kernel, and zeroing them on first touch was 12 % of a step on the
 #: armadillo. Older glibc versions ignore tunables they do not know.
 _WORKER_MALLOC = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=4000000000"
+
+
+#: Set to ``system`` to keep the workers on the system's BLAS even where MKL is installed.
+BLAS_ENV = "RIGKIT_WORKER_BLAS"
+
+
+def worker_blas() -> dict:
+    """Environment that puts MKL's BLAS and LAPACK under the workers' CHOLMOD, where MKL is installed.
+
+    CHOLMOD's supernodal factorisation spends nearly all its time in BLAS
+    (``dsyrk``, ``dgemm``, ``dtrsm``, ``dpotrf``). Debian's CHOLMOD calls
+    whatever ``libblas.so.3`` is installed, OpenBLAS 0.3.21 here; MKL's
+    sequential kernels factorised a 30k free block of the arm's BBW 20 %
+    faster (0.094 s against 0.118 s) and cut the armadillo's bounds stage by
+    16 % (23.4 s against 27.9 s on two workers), with the same active-set
+    steps and weights within 1e-11. The workers are fresh interpreters, so
+    ``LD_PRELOAD`` can put MKL's symbols first there; NumPy and SciPy use
+    their own, symbol-prefixed OpenBLAS and are not affected. MKL comes
+    from the ``mkl`` wheel (``rigkit[mkl]``, 1 GB installed); without it,
+    on other systems, or with :data:`BLAS_ENV` = ``system``, this is empty.
+
+    Returns
+    -------
+    dict
+        Variables to add to a worker's environment.
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ[BLAS_ENV] = "system"
+    >>> worker_blas()
+    {}
+    >>> del os.environ[BLAS_ENV]
+    """
+    if os.environ.get(BLAS_ENV, "").strip().lower() == "system" or not sys.platform.startswith("linux"):
+        return {}
+    found = sorted(glob.glob(os.path.join(sys.prefix, "lib", "libmkl_rt.so.*")))
+    if not found:
+        return {}
+    preload = " ".join(t for t in (found[-1], os.environ.get("LD_PRELOAD")) if t)
+    return {"LD_PRELOAD": preload, "MKL_THREADING_LAYER": "SEQUENTIAL", "MKL_INTERFACE_LAYER": "GNU,LP64"}
 
 
 #: Environment variable that caps the worker processes of :func:`process_map` (``rigkit batch`` sets it
@@ -144,92 +187,141 @@ def process_map(fn, shared, items, workers: int | None = None, on_done=None) -> 
     [(3, 1), (2, 1)]
     """
     items = list(items)
-    workers = min(available_cpus() if workers is None else int(workers), len(items), worker_limit() or len(items))
-    done = [0]
-    lock = threading.Lock()
+    with WorkerPool(min(available_cpus() if workers is None else int(workers), len(items))) as pool:
+        return pool.map(fn, shared, items, on_done)
 
-    def finished():
-        with lock:
-            done[0] += 1
-            if on_done is not None:
-                on_done(done[0], len(items))
 
-    if workers <= 1:
-        out = []
-        for it in items:
-            out.append(fn(shared, it))
-            finished()
-        return out
-    env = {**os.environ, **_SINGLE_THREAD}
-    env["GLIBC_TUNABLES"] = ":".join(t for t in (env.get("GLIBC_TUNABLES"), _WORKER_MALLOC) if t)
-    # The worker must find rigkit (and fn's module) the way this process does.
-    src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
-    procs = []
-    try:
-        for _ in range(workers):
-            procs.append(subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel", str(os.getpid())],
-                                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env))
-    except (OSError, ValueError):  # no usable interpreter (e.g. embedded Python): work here
-        for p in procs:
-            p.kill()
-            p.wait()
-        return process_map(fn, shared, items, 1, on_done)
-    payload = pickle.dumps((fn, shared), protocol=pickle.HIGHEST_PROTOCOL)  # once for all workers
-    todo: queue.Queue = queue.Queue()
-    for k in range(len(items)):
-        todo.put(k)
-    results: list = [None] * len(items)
-    errors: list = []
+class WorkerPool:
+    """Worker processes started now and used by later :meth:`map` calls.
 
-    def feed(p):
+    A fresh interpreter takes 0.4-0.8 s to start and import numpy, SciPy and
+    the worker's modules (``preload``); a caller with serial work of its own
+    to do first starts the pool before it, so the workers are ready when the
+    work arrives (BBW starts its workers before TetGen). With ``workers`` <= 1
+    (or under :data:`WORKERS_ENV` = 1) no process is started and :meth:`map`
+    runs in this process.
+
+    Examples
+    --------
+    >>> with WorkerPool(1) as pool:
+    ...     pool.workers, pool.map(divmod, 7, [2, 3])
+    (1, [(3, 1), (2, 1)])
+    """
+
+    def __init__(self, workers: int | None = None, preload: tuple = ()):
+        n = available_cpus() if workers is None else int(workers)
+        self.workers = max(1, min(n, worker_limit() or n))
+        self._procs: list = []
+        if self.workers > 1:
+            self._start(preload)
+
+    def _start(self, preload) -> None:
+        env = {**os.environ, **_SINGLE_THREAD}
+        env["GLIBC_TUNABLES"] = ":".join(t for t in (env.get("GLIBC_TUNABLES"), _WORKER_MALLOC) if t)
+        env.update(worker_blas())
+        # The worker must find rigkit (and fn's module) the way this process does.
+        src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+        env["PYTHONPATH"] = os.pathsep.join([src] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
         try:
-            _send(p.stdin, sys.path)
-            _send(p.stdin, None, payload)
-            while not errors:
-                try:
-                    k = todo.get_nowait()
-                except queue.Empty:
-                    break
-                _send(p.stdin, items[k])
-                ok, value = _recv(p.stdout)
-                if not ok:
-                    errors.append(value)
-                    break
-                results[k] = value
-                finished()
-        except (OSError, EOFError):
-            try:
-                status = p.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                status = "unknown"
-            errors.append(WorkerError(f"a worker process died (exit status {status}); out of memory?"))
+            for _ in range(self.workers):
+                p = subprocess.Popen([sys.executable, "-m", "rigkit.core.parallel", str(os.getpid())],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env)
+                self._procs.append(p)
+                _send(p.stdin, (sys.path, tuple(preload)))
+        except (OSError, ValueError):  # no usable interpreter (e.g. embedded Python): work here
+            self._stop(kill=True)
+            self.workers = 1
 
-    threads = [threading.Thread(target=feed, args=(p,), daemon=True) for p in procs]
-    finished_normally = False
-    try:
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        finished_normally = True
-    finally:
-        for p in procs:
+    def map(self, fn, shared, items, on_done=None) -> list:
+        """``[fn(shared, item) for item in items]`` on the pool's workers (see :func:`process_map`)."""
+        items = list(items)
+        procs = self._procs[: len(items)]
+        done = [0]
+        lock = threading.Lock()
+
+        def finished():
+            with lock:
+                done[0] += 1
+                if on_done is not None:
+                    on_done(done[0], len(items))
+
+        if not procs:
+            out = []
+            for it in items:
+                out.append(fn(shared, it))
+                finished()
+            return out
+        payload = pickle.dumps((fn, shared), protocol=pickle.HIGHEST_PROTOCOL)  # once for all workers
+        todo: queue.Queue = queue.Queue()
+        for k in range(len(items)):
+            todo.put(k)
+        results: list = [None] * len(items)
+        errors: list = []
+
+        def feed(p):
+            try:
+                _send(p.stdin, None, payload)
+                while not errors:
+                    try:
+                        k = todo.get_nowait()
+                    except queue.Empty:
+                        break
+                    _send(p.stdin, (items[k],))
+                    ok, value = _recv(p.stdout)
+                    if not ok:
+                        errors.append(value)
+                        break
+                    results[k] = value
+                    finished()
+            except (OSError, EOFError):
+                try:
+                    status = p.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    status = "unknown"
+                errors.append(WorkerError(f"a worker process died (exit status {status}); out of memory?"))
+
+        threads = [threading.Thread(target=feed, args=(p,), daemon=True) for p in procs]
+        finished_normally = False
+        try:
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            finished_normally = True
+        finally:
             if not finished_normally:  # e.g. Ctrl-C here: stop the workers now
+                self._stop(kill=True)
+        if errors:
+            self._stop(kill=True)  # a worker may be mid-item or dead: the pool is done
+            raise errors[0]
+        return results
+
+    def _stop(self, kill: bool = False) -> None:
+        for p in self._procs:
+            if kill:
                 p.kill()
             try:
                 p.stdin.close()
             except OSError:
                 pass
-        for p in procs:
+        for p in self._procs:
             try:
                 p.wait(timeout=10)
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
-    if errors:
-        raise errors[0]
-    return results
+        self._procs = []
+        self.workers = 1
+
+    def close(self) -> None:
+        """End the worker processes (they exit when their input closes)."""
+        self._stop()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
 
 def _die_with_parent(parent: int) -> None:  # pragma: no cover - runs in the worker processes
@@ -278,18 +370,25 @@ def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
     out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)
     sys.stdout = sys.stderr
+    import importlib
+
     try:
-        sys.path[:] = _recv(inp)  # before unpickling fn, whose module may live anywhere
-        fn, shared = _recv(inp)
+        sys.path[:], preload = _recv(inp)  # before unpickling fn, whose module may live anywhere
     except EOFError:
         return
+    for name in preload:  # while the parent still prepares the work
+        importlib.import_module(name)
+    fn = shared = None
     while True:
         try:
-            item = _recv(inp)
+            msg = _recv(inp)
         except EOFError:
             return
+        if len(msg) == 2:  # a new map: its function and shared data
+            fn, shared = msg
+            continue
         try:
-            reply = (True, fn(shared, item))
+            reply = (True, fn(shared, msg[0]))
         except Exception as exc:  # noqa: BLE001 - sent back and re-raised by the parent
             reply = (False, exc)
         try:

@@ -40,7 +40,7 @@ import scipy.sparse as sp
 from rigkit.core.errors import InputError
 from rigkit.core.geometry import mean_edge_length, point_segment_distances, winding_number
 from rigkit.core.mesh import Mesh
-from rigkit.core.parallel import available_cpus, process_map
+from rigkit.core.parallel import WorkerPool, available_cpus, process_map
 from rigkit.core.params import ParamError
 from rigkit.core.progress import Stages
 from rigkit.core.skeleton import Skeleton
@@ -284,11 +284,14 @@ def biharmonic_operator(TV: np.ndarray, TT: np.ndarray) -> sp.csc_matrix:
 
 
 #: Fill-reducing ordering of the whole free block, inherited by every active-set step's submatrix:
-#: nested dissection (METIS) made the steps' numeric factorisations 16 % cheaper than AMD on the
+#: nested dissection made the steps' numeric factorisations 16 % cheaper than AMD on the
 #: armadillo's heaviest bones (27.9 s against 33.2 s of CPU for bones 10, 2 and 12) for 1.1 s more
 #: analysis, once; AMD of each step's own submatrix was not faster either (0.160 s against 0.132 s
-#: at 30k free variables).
-ORDERING = "nesdis"
+#: at 30k free variables). METIS itself rather than CHOLMOD's ``nesdis``: its analysis takes 1.0 s
+#: instead of 1.4 s on the armadillo, for factorisations as fast (0.121 / 0.146 s against 0.120 /
+#: 0.155 s for the converged free blocks of bones 10 and 2). METIS of the Laplacian's sparser
+#: pattern is no shortcut: 0.4 s, but the factorisations of ``Q`` took 6x as long.
+ORDERING = "metis"
 
 
 class _Reduced:
@@ -466,6 +469,10 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
 PARALLEL_MIN_FREE = 3000
 
 
+#: What a bounds worker imports while the parent is still tetrahedralising.
+_WORKER_MODULES = ("scipy.sparse", "sksparse.cholmod", "rigkit.skinning.bbw") if HAVE_CHOLMOD else ("scipy.sparse", "rigkit.skinning.bbw")
+
+
 def _bound_bone(shared, j):
     red, Fr, X0, opts = shared
     return _box_qp_active_set(red, Fr[:, j], X0[:, j], **opts)
@@ -482,9 +489,11 @@ def _solve_bounds(red, Fr, X0, todo, opts, workers, progress=None):
     problem has :data:`PARALLEL_MIN_FREE` free variables. ``progress(str)``
     hears "bounds k/n bones" as bones finish.
     """
+    on_done = None if progress is None else (lambda k, n: progress(f"bounds {k}/{n} bones"))
+    if isinstance(workers, WorkerPool):
+        return dict(zip(todo, workers.map(_bound_bone, (red, Fr, X0, opts), todo, on_done)))
     if workers is None:
         workers = available_cpus() if Fr.shape[0] >= PARALLEL_MIN_FREE else 1
-    on_done = None if progress is None else (lambda k, n: progress(f"bounds {k}/{n} bones"))
     return dict(zip(todo, process_map(_bound_bone, (red, Fr, X0, opts), todo, workers, on_done)))
 
 
@@ -495,7 +504,7 @@ def bbw_solve(
     bc: np.ndarray,
     *,
     tol: float = 1e-7,
-    xtol: float = 1e-4,
+    xtol: float = 2e-4,
     max_iter: int = 400,
     tail: float = TAIL,
     workers: int | None = None,
@@ -519,21 +528,21 @@ def bbw_solve(
     xtol : float
         Also stop a bone once two consecutive steps moved its weights by
         less than this (see :func:`_box_qp_active_set`); 0 disables. On the
-        armadillo 1e-4 takes 517 steps instead of 564 (1e-5; 30.4 s
-        against 36.5 s in one loaded run, 32.0 s against 33.2 s in two
-        quiet ones), and both are 3.1e-4 from the fully converged
-        weights; on hand, elephant and cheburashka 1e-4 was measured at
-        most 3.4e-4 from them.
+        armadillo 2e-4 takes 487 steps, 1e-4 517 and 1e-5 564, at
+        3.9e-4, 3.1e-4 and 3.1e-4 from the fully converged weights; on
+        hand, arm, elephant and cheburashka 2e-4 stays within 3.4e-4 of
+        them (``bench/skinning.py``). 3e-4 already reaches 1.5e-3 on the
+        armadillo's bone 2.
     max_iter : int
         Active-set iterations per weight function.
     tail : float
         Free weights below this are fixed at 0 while the active set still
         changes, once per variable (see :func:`_box_qp_active_set`); 0
         disables.
-    workers : int, optional
+    workers : int or WorkerPool, optional
         Processes solving bones concurrently (default: one per CPU this
         process may use, once there are ``PARALLEL_MIN_FREE`` free
-        variables; 1 solves in this process).
+        variables; 1 solves in this process), or a started pool to use.
     Q : sparse matrix, optional
         :func:`biharmonic_operator` of ``(TV, TT)``, when the caller has it
         (``bbw_weights`` builds it once for all its solves).
@@ -656,57 +665,61 @@ def bbw_weights(
     F, flipped = outward_faces(mesh)
     if flipped:
         mesh = Mesh(mesh.V, F, source=mesh.source, check_degenerate=False)
-    with st.stage("tetrahedralize"):
-        TV, TT, b, bc, warnings = tetrahedralize_with_bones(
-            mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
-        )
-    if flipped:
-        warnings.insert(0, "the mesh is inside out (its faces point inward); its orientation was reversed for the weights")
-    n = mesh.n_vertices
-    A, B = skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]]
-    # Parts of the tet mesh with no constrained vertex (a closed island with no
-    # bone inside) have no BBW solution (their block of Q is singular): they
-    # are bound rigidly to their nearest bone and left out of the solve.
-    keep = tet_components_with(TT, len(TV), b)
-    island, island_bone, n_islands = rigid_islands(mesh.F, n, keep[:n], mesh.V, A, B)
-    if n_islands:
-        warnings.append(
-            f"{n_islands} closed part(s) of the mesh ({int(island.sum())} vertices) contain no bone; "
-            "each is bound rigidly to its nearest bone"
-        )
-    remap = np.cumsum(keep) - 1
-    TTk = remap[TT[keep[TT].all(axis=1)]] if n_islands else TT
-    with st.stage("operators"):  # one operator for every solve and estimate below
-        Q = biharmonic_operator(TV[keep], TTk)
-    runs: list = []
+    # Worker processes start before TetGen, so that their interpreters are up when the bounds
+    # stage begins (0.8 s on the armadillo); a small mesh decides later, by its free variables.
+    early = workers if workers is not None else (None if mesh.n_vertices >= PARALLEL_MIN_FREE else 1)
+    with WorkerPool(early, preload=_WORKER_MODULES) as pool:
+        with st.stage("tetrahedralize"):
+            TV, TT, b, bc, warnings = tetrahedralize_with_bones(
+                mesh, skeleton, samples_per_bone=samples_per_bone, tet_quality=tet_quality
+            )
+        if flipped:
+            warnings.insert(0, "the mesh is inside out (its faces point inward); its orientation was reversed for the weights")
+        n = mesh.n_vertices
+        A, B = skeleton.C[skeleton.BE[:, 0]], skeleton.C[skeleton.BE[:, 1]]
+        # Parts of the tet mesh with no constrained vertex (a closed island with no
+        # bone inside) have no BBW solution (their block of Q is singular): they
+        # are bound rigidly to their nearest bone and left out of the solve.
+        keep = tet_components_with(TT, len(TV), b)
+        island, island_bone, n_islands = rigid_islands(mesh.F, n, keep[:n], mesh.V, A, B)
+        if n_islands:
+            warnings.append(
+                f"{n_islands} closed part(s) of the mesh ({int(island.sum())} vertices) contain no bone; "
+                "each is bound rigidly to its nearest bone"
+            )
+        remap = np.cumsum(keep) - 1
+        TTk = remap[TT[keep[TT].all(axis=1)]] if n_islands else TT
+        with st.stage("operators"):  # one operator for every solve and estimate below
+            Q = biharmonic_operator(TV[keep], TTk)
+        runs: list = []
 
-    def solve(b_, bc_):
-        """BBW on the solved part of the tet mesh (every run's stats kept in ``runs``)."""
-        opts = dict(tol=tol, max_iter=max_iter, workers=workers, progress=progress, Q=Q)
-        if not n_islands:
-            Wf, s_ = bbw_solve(TV, TT, b_, bc_, **opts)
-        else:
+        def solve(b_, bc_):
+            """BBW on the solved part of the tet mesh (every run's stats kept in ``runs``)."""
+            opts = dict(tol=tol, max_iter=max_iter, workers=pool if pool.workers > 1 else workers, progress=progress, Q=Q)
+            if not n_islands:
+                Wf, s_ = bbw_solve(TV, TT, b_, bc_, **opts)
+            else:
+                Wf = np.zeros((len(TV), bc_.shape[1]))
+                Wf[keep], s_ = bbw_solve(TV[keep], TTk, remap[b_], bc_, **opts)
+            runs.append(s_)
+            return Wf, s_
+
+        def estimate(b_, bc_):
+            """Unconstrained biharmonic weights for ``b_``, ``bc_`` (bounds ignored): one factorisation, all columns."""
             Wf = np.zeros((len(TV), bc_.shape[1]))
-            Wf[keep], s_ = bbw_solve(TV[keep], TTk, remap[b_], bc_, **opts)
-        runs.append(s_)
-        return Wf, s_
+            Wf[keep] = solve_constrained(Q, None, remap[b_], bc_, what="biharmonic system")
+            return Wf
 
-    def estimate(b_, bc_):
-        """Unconstrained biharmonic weights for ``b_``, ``bc_`` (bounds ignored): one factorisation, all columns."""
-        Wf = np.zeros((len(TV), bc_.shape[1]))
-        Wf[keep] = solve_constrained(Q, None, remap[b_], bc_, what="biharmonic system")
-        return Wf
-
-    W, stats = solve(b, bc)
-    D, _ = point_segment_distances(mesh.V, A, B)
-    nearest = np.argmin(D, axis=1)
-    # A bone that dominates no vertex gets a thicker handle (handles.py); a no-op when every bone dominates.
-    usable = keep.copy()
-    usable[:n] = False
-    usable[b] = False
-    t_capsules = time.perf_counter()
-    W, capsules = grow_deep_handles(solve, estimate, W, b, bc, lambda: tet_bone_geometry(TV, mesh, A, B), usable, nearest, st.report)
-    t_capsules = time.perf_counter() - t_capsules
+        W, stats = solve(b, bc)
+        D, _ = point_segment_distances(mesh.V, A, B)
+        nearest = np.argmin(D, axis=1)
+        # A bone that dominates no vertex gets a thicker handle (handles.py); a no-op when every bone dominates.
+        usable = keep.copy()
+        usable[:n] = False
+        usable[b] = False
+        t_capsules = time.perf_counter()
+        W, capsules = grow_deep_handles(solve, estimate, W, b, bc, lambda: tet_bone_geometry(TV, mesh, A, B), usable, nearest, st.report)
+        t_capsules = time.perf_counter() - t_capsules
     warnings += capsule_warnings(capsules)
     W[np.flatnonzero(island), island_bone[island]] = 1.0
     raw = float(np.abs(W[:n].sum(axis=1) - 1.0).max())
