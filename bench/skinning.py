@@ -25,8 +25,8 @@ and Blender's) and the bones that dominate no vertex (ours and Blender's).
 
 ``--quick`` runs the hand and the arm only, ``--rigs armadillo,arm`` the rigs named. BBW on the full armadillo (60k
 tet vertices, minutes) can be skipped with ``--skip-armadillo-bbw``.
-libigl's bbw runs on it only with ``--armadillo-igl``: it took 1470 s here
-(the solver of that time 208 s in the same run).
+libigl's bbw runs on it only with ``--armadillo-igl``: it took 966 s here
+(ours 25 s in the same run: bbw_solve, TetGen not included).
 
 The previous BBW solver is the baseline measured in the same run: the
 ``bbw.py`` of commit ``--baseline`` (default :data:`BASELINE`, the solver

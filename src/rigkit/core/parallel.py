@@ -17,6 +17,7 @@ the next), and collects the results in order. Functions travel by reference
 from __future__ import annotations
 
 import glob
+import importlib
 import os
 import pickle
 import queue
@@ -370,14 +371,15 @@ def _worker_main() -> None:  # pragma: no cover - runs in the worker processes
     out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)
     sys.stdout = sys.stderr
-    import importlib
-
     try:
         sys.path[:], preload = _recv(inp)  # before unpickling fn, whose module may live anywhere
     except EOFError:
         return
     for name in preload:  # while the parent still prepares the work
-        importlib.import_module(name)
+        try:
+            importlib.import_module(name)
+        except ImportError:  # the work's own unpickling reports it, if it needs the module
+            pass
     fn = shared = None
     while True:
         try:
