@@ -38,6 +38,24 @@ def capsule(radius=0.25, half_length=0.75, rings=40, sides=40, remesh=True) -> M
     return Mesh(np.asarray(V, float), np.asarray(F, np.int64))
 
 
+def ball_with_finger(radius=0.5, finger_radius=0.05, edge=0.03) -> tuple[Mesh, Skeleton]:
+    """A ball with a thin cylinder (a finger) sticking out along +z, remeshed isotropically, and a two-bone rig.
+
+    At 600 quads a uniform lattice has under two cells around the finger.
+    """
+    import gpytoolbox
+    import manifold3d
+
+    body = manifold3d.Manifold.sphere(radius, 96) + manifold3d.Manifold.cylinder(0.7, finger_radius, finger_radius, 24).translate(
+        [0, 0, 0.6 * radius])
+    m = body.to_mesh()
+    V, F = gpytoolbox.remesh_botsch(np.asarray(m.vert_properties)[:, :3].astype(float),
+                                    np.asarray(m.tri_verts).astype(np.int32), 10, edge, True)
+    skel = Skeleton(np.array([[0, 0, -0.6 * radius], [0, 0, 0.7 * radius], [0, 0, 0.6 * radius + 0.65]]),
+                    np.array([[0, 1], [1, 2]]))
+    return Mesh(np.asarray(V, float), np.asarray(F, np.int64)), skel
+
+
 def two_bone_rig(radius=0.25, half_length=0.75) -> Skeleton:
     """Two bones along the capsule's axis, meeting at its middle."""
     e = half_length + 0.5 * radius

@@ -194,7 +194,46 @@ def test_keep_detail_keeps_the_hand_of_the_arm(arm):
 
     mesh, skel, W = arm
     field = compute_rig_field(mesh, skel, W=W)
-    on = quad_mesh(mesh, field.raw, QuadParams(faces=2500))
-    off = quad_mesh(mesh, field.raw, QuadParams(faces=2500, keep_detail=0))
+    on = quad_mesh(mesh, field.raw, QuadParams(faces=2500, thin_parts=0))  # the guard alone, on a uniform lattice
+    off = quad_mesh(mesh, field.raw, QuadParams(faces=2500, thin_parts=0, keep_detail=0))
     check_valid(on, 2500)
     assert on.stats["hausdorff_rel"] < 0.7 * off.stats["hausdorff_rel"]
+
+
+def test_thin_parts_get_cells_small_enough_to_keep_them():
+    """``thin_parts``: the lattice is finer on a finger a uniform one cannot wrap (under two cells around it)."""
+    from rigkit.field import compute_rig_field
+    from tests.field.quad.conftest import ball_with_finger
+
+    mesh, skel = ball_with_finger()
+    field = compute_rig_field(mesh, skel, skinning="heat")
+    runs = {tp: quad_mesh(mesh, field.raw, QuadParams(faces=600, thin_parts=tp)) for tp in (0.0, 2.4)}
+    for q in runs.values():
+        check_valid(q, 600)
+    assert runs[2.4].stats["hausdorff_rel"] < 0.5 * runs[0.0].stats["hausdorff_rel"]
+
+    def edge_lengths(q, on_finger):
+        X, QF = q.V, q.QF
+        sel = (X[QF].mean(axis=1)[:, 2] > 0.45) == on_finger
+        return np.linalg.norm(X[QF[sel]] - X[np.roll(QF[sel], -1, axis=1)], axis=2).mean()
+
+    q = runs[2.4]  # the split's edges are half the lattice's, which is at most 2.4 finger radii there
+    assert edge_lengths(q, True) < 0.85 * edge_lengths(q, False)
+    assert edge_lengths(q, True) < 1.15 * 2.4 * 0.05 / 2
+
+
+def test_inscribed_radius_is_the_tube_radius_and_the_finger_radius(capsule_case):
+    from rigkit.core.operators import vertex_normals
+    from rigkit.field.quad.density import inscribed_radius
+    from tests.field.quad.conftest import ball_with_finger
+
+    mesh, _, _ = capsule_case
+    r = inscribed_radius(mesh.V, vertex_normals(mesh.V, mesh.F), cap=1.0)
+    tube = np.abs(mesh.V[:, 2]) < 0.6
+    assert np.median(np.abs(r[tube] / 0.25 - 1)) < 0.05 and r.max() <= 1.0
+    mesh, _ = ball_with_finger()
+    r = inscribed_radius(mesh.V, vertex_normals(mesh.V, mesh.F), cap=1.0)
+    finger = mesh.V[:, 2] > 0.5
+    assert np.median(np.abs(r[finger] / 0.05 - 1)) < 0.1
+    assert np.median(r[mesh.V[:, 2] < 0]) > 0.4  # the ball's far side: about the ball's radius
+

@@ -66,6 +66,12 @@ class QuadParams(Params):
         input vertex farther than this many mean quad edges from the quad
         mesh (or farther than it was): thin parts (toes, fingers) keep their
         quads; 0 turns the guard off.
+    thin_parts : float
+        Local density (:mod:`rigkit.field.quad.density`): the lattice spacing
+        is kept below this many times the radius of the largest ball inside
+        the surface at each point (down to a quarter of the uniform spacing),
+        so that thin parts (fingers, toes, ears) get enough cells around
+        them; 0 keeps the spacing uniform.
     """
 
     faces: int = 5000
@@ -81,6 +87,7 @@ class QuadParams(Params):
     relax: int = 30
     relax_align: float = 0.5
     keep_detail: float = 0.4
+    thin_parts: float = 2.4
 
     def validate(self) -> None:
         check_number("faces", self.faces, lo=0)
@@ -96,6 +103,7 @@ class QuadParams(Params):
         check_number("relax", self.relax, lo=0, hi=500, integer=True)
         check_number("relax_align", self.relax_align, lo=0, hi=1)
         check_number("keep_detail", self.keep_detail, lo=0, hi=10)
+        check_number("thin_parts", self.thin_parts, lo=0, hi=10)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
         check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))

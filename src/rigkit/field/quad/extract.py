@@ -30,16 +30,17 @@ import numpy as np
 
 from rigkit.core.topology import graph_components, half_edges
 from rigkit.field.quad.base import lookup_edge_points, normalized, polygon_defects, project_tangent, rosy4_average
-from rigkit.field.quad.position import middle_point, unique_edges
+from rigkit.field.quad.position import edge_spacing, middle_point, unique_edges
 
 
-def lattice_offsets(V, N, Q, O, E, s: float) -> np.ndarray:
+def lattice_offsets(V, N, Q, O, E, s) -> np.ndarray:
     """Integer lattice offset from ``O[i]`` to ``O[j]`` for every edge ``(i, j)``, in ``i``'s cross.
 
     Both lattices are rounded to the edge's middle point (as in
-    :mod:`~rigkit.field.quad.position`); ``j``'s integer coordinates are
-    turned into ``i``'s frame by the 90-degree turn that best matches ``q_j``
-    to ``i``'s cross.
+    :mod:`~rigkit.field.quad.position`, at the mean spacing of the two ends
+    where ``s`` is per vertex); ``j``'s integer coordinates are turned into
+    ``i``'s frame by the 90-degree turn that best matches ``q_j`` to ``i``'s
+    cross.
 
     Returns
     -------
@@ -55,9 +56,10 @@ def lattice_offsets(V, N, Q, O, E, s: float) -> np.ndarray:
     i, j = E[:, 0], E[:, 1]
     T = np.cross(N, Q)
     mid = middle_point(V[i], N[i], V[j], N[j])
+    s = edge_spacing(s, E)
     di = mid - O[i]
     ai = np.stack([np.rint((Q[i] * di).sum(1) / s), np.rint((T[i] * di).sum(1) / s)], 1)
-    oi = O[i] + s * (ai[:, :1] * Q[i] + ai[:, 1:] * T[i])
+    oi = O[i] + s[:, None] * (ai[:, :1] * Q[i] + ai[:, 1:] * T[i])
     dj = oi - O[j]
     aj = np.stack([np.rint((Q[j] * dj).sum(1) / s), np.rint((T[j] * dj).sum(1) / s)], 1)
     # q_j ~ R^k q_i (R: 90-degree turn about n_i); then (x, y) in j's frame is R^k (x, y) in i's
@@ -126,7 +128,7 @@ SHORT = 0.35
 FLAT = 1e-3
 
 
-def collapse_and_repair(V, F, FN, O, E, offsets, s: float, max_rounds: int = 100):
+def collapse_and_repair(V, F, FN, O, E, offsets, s, max_rounds: int = 100):
     """Steps 1 and 2 of the module docstring.
 
     Parameters
@@ -140,8 +142,9 @@ def collapse_and_repair(V, F, FN, O, E, offsets, s: float, max_rounds: int = 100
     E : (e, 2) int
     offsets : (e, 2) int
         From :func:`lattice_offsets`.
-    s : float
-        Lattice spacing; quotient edges shorter than ``SHORT * s`` are collapsed after the repair.
+    s : float or (n,) float
+        Lattice spacing (per fine vertex where it varies); quotient edges shorter than
+        ``SHORT * s`` are collapsed after the repair.
 
     Returns
     -------
@@ -178,9 +181,10 @@ def collapse_and_repair(V, F, FN, O, E, offsets, s: float, max_rounds: int = 100
     src = first_face(Fq, F, lab)
     Eq = unique_edges(Fq.ravel(), Fq[:, [1, 2, 0]].ravel(), len(P))
     length = np.linalg.norm(P[Eq[:, 0]] - P[Eq[:, 1]], axis=1)
-    short = np.flatnonzero(length < SHORT * s)
     rep = np.zeros(len(P), np.int64)
     rep[lab] = np.arange(n)
+    sv = np.broadcast_to(np.asarray(s, dtype=np.float64), (n,))
+    short = np.flatnonzero(length < SHORT * 0.5 * (sv[rep[Eq[:, 0]]] + sv[rep[Eq[:, 1]]]))
     cand = rep[Eq[short[np.argsort(length[short], kind="stable")]]]
     Fq, P, lab = recollapse(Fq, P, FN[src], lab, V, cand)
     # every cluster to the fine vertex of it nearest its lattice point (on the surface, on the right side of

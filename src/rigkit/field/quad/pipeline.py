@@ -50,6 +50,7 @@ from rigkit.field.quad.extract import (
     vertex_crosses,
 )
 from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
+from rigkit.field.quad.density import inscribed_radius, spacing_factor
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.relax import square_targets
@@ -459,15 +460,29 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
             Q = smooth_crosses(N, Q, E, A, int(np.ceil((params.orientation_smoothing * s / h) ** 2)))
         levels, parents = build_hierarchy(Level(Vf, N, Q, A, E))
+    radius = None
+    if params.thin_parts > 0:
+        with st.stage("thickness"):  # the balls that matter are below a few lattice cells
+            radius = inscribed_radius(Vf, N, cap=4.0 * s / params.thin_parts)
+            h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
+
+            def factor(s):  # finer where the surface is thin, averaged over about a cell
+                return spacing_factor(radius, s, E, A, int(np.ceil((s / h) ** 2)), params.thin_parts)
+
+            # the count goes with the integral of (s f)^-2: widen the first spacing to match it
+            s0 = s
+            for _ in range(3):
+                s = s0 * float(np.sqrt((A / factor(s) ** 2).sum() / A.sum()))
 
     def extract_at(s):
         st.start("position")
         st.report(f"position field {len(calibration) + 1}: spacing {s:.4g}")
-        O = position_field(levels, parents, s, params.iterations)
+        sv = s if radius is None else s * factor(s)
+        O = position_field(levels, parents, sv, params.iterations)
         st.stop()
         with st.stage("extract"):
-            off = lattice_offsets(Vf, N, Q, O, E, s)
-            Fq, P, lab, splits = collapse_and_repair(Vf, Ff, FN, O, E, off, s)
+            off = lattice_offsets(Vf, N, Q, O, E, sv)
+            Fq, P, lab, splits = collapse_and_repair(Vf, Ff, FN, O, E, off, sv)
             NV, QV = vertex_crosses(lab, len(P), N, Q, A)
             quads, tris = pair_triangles(Fq, P, NV, QV)
             quads, tris, pentas = merge_pentagons(quads, tris, P, NV)

@@ -119,8 +119,10 @@ def middle_point(p0, n0, p1, n1) -> np.ndarray:
     return 0.5 * (p0 + p1) - 0.25 * (n0 * l0[:, None] + n1 * l1[:, None])
 
 
-def lattice_round(O, Q, T, P, s: float) -> np.ndarray:
+def lattice_round(O, Q, T, P, s) -> np.ndarray:
     """The point of each lattice ``O + s (a Q + b T)`` nearest ``P`` (row-wise, integers ``a, b`` by rounding).
+
+    ``s`` is one spacing or one per row.
 
     Examples
     --------
@@ -129,9 +131,22 @@ def lattice_round(O, Q, T, P, s: float) -> np.ndarray:
     [[1.0, -1.0, 0.0]]
     """
     d = P - O
+    s = np.asarray(s, dtype=np.float64)
     a = np.rint((Q * d).sum(1) / s)
     b = np.rint((T * d).sum(1) / s)
-    return O + s * (a[:, None] * Q + b[:, None] * T)
+    return O + (s[:, None] if s.ndim else s) * (a[:, None] * Q + b[:, None] * T)
+
+
+def edge_spacing(s, E: np.ndarray) -> np.ndarray:
+    """Lattice spacing of every edge: ``s`` itself, or the mean of its two ends' where ``s`` is per vertex.
+
+    Examples
+    --------
+    >>> edge_spacing(2.0, np.array([[0, 1]])).tolist(), edge_spacing(np.array([1.0, 3.0]), np.array([[0, 1]])).tolist()
+    ([2.0], [2.0])
+    """
+    s = np.asarray(s, dtype=np.float64)
+    return np.full(len(E), float(s)) if s.ndim == 0 else 0.5 * (s[E[:, 0]] + s[E[:, 1]])
 
 
 def smooth_positions(lv: Level, O: np.ndarray, s: float, iterations: int) -> np.ndarray:
@@ -142,8 +157,9 @@ def smooth_positions(lv: Level, O: np.ndarray, s: float, iterations: int) -> np.
     lv : Level
     O : (n, 3) float
         Current lattice points (one per vertex, near the vertex).
-    s : float
-        Lattice spacing.
+    s : float or (n,) float
+        Lattice spacing, one or per vertex (an edge's two lattices are
+        compared at the mean of its ends' spacings).
     iterations : int
 
     Returns
@@ -169,9 +185,10 @@ def smooth_positions(lv: Level, O: np.ndarray, s: float, iterations: int) -> np.
     mid = middle_point(V[i], N[i], V[j], N[j])
     deg = np.bincount(i, minlength=n).astype(np.float64) + 1.0
     Qi, Ti, Qj, Tj = Q[i], T[i], Q[j], T[j]
+    se = edge_spacing(s, np.stack([i, j], 1))
     for _ in range(iterations):
-        oi = lattice_round(O[i], Qi, Ti, mid, s)
-        oj = lattice_round(O[j], Qj, Tj, oi, s)
+        oi = lattice_round(O[i], Qi, Ti, mid, se)
+        oj = lattice_round(O[j], Qj, Tj, oi, se)
         d = oj - oi
         acc = np.stack([np.bincount(i, weights=d[:, k], minlength=n) for k in range(3)], 1)
         O = O + acc / deg[:, None]
@@ -180,8 +197,11 @@ def smooth_positions(lv: Level, O: np.ndarray, s: float, iterations: int) -> np.
     return O
 
 
-def position_field(levels: list[Level], parents: list[np.ndarray], s: float, iterations: int) -> np.ndarray:
+def position_field(levels: list[Level], parents: list[np.ndarray], s, iterations: int) -> np.ndarray:
     """Solve the position field coarse to fine over the hierarchy; returns the finest level's lattice points.
+
+    ``s`` is the lattice spacing: one number, or one per vertex of the finest
+    level (a coarse vertex gets its fine vertices' area-weighted mean).
 
     Examples
     --------
@@ -193,14 +213,21 @@ def position_field(levels: list[Level], parents: list[np.ndarray], s: float, ite
     >>> int(len(np.unique(np.round(O[:, 0], 6))))  # 8 points 0.25 apart on a unit lattice
     2
     """
+    spacing = [np.asarray(s, dtype=np.float64)]
+    for lvl, lab in enumerate(parents):  # per-vertex spacing carried up the hierarchy
+        if spacing[-1].ndim == 0:
+            spacing.append(spacing[-1])
+        else:
+            A, Ac = levels[lvl].A, levels[lvl + 1].A
+            spacing.append(np.bincount(lab, weights=A * spacing[-1], minlength=len(Ac)) / Ac)
     top = levels[-1]
     O = top.V.copy()
-    O = smooth_positions(top, O, s, iterations * 2)
+    O = smooth_positions(top, O, spacing[-1], iterations * 2)
     for lvl in range(len(levels) - 2, -1, -1):
         lv = levels[lvl]
         O = O[parents[lvl]]
         O = lv.V + project_tangent(O - lv.V, lv.N)
         T = np.cross(lv.N, lv.Q)
-        O = lattice_round(O, lv.Q, T, lv.V, s)
-        O = smooth_positions(lv, O, s, iterations)
+        O = lattice_round(O, lv.Q, T, lv.V, spacing[lvl])
+        O = smooth_positions(lv, O, spacing[lvl], iterations)
     return O
