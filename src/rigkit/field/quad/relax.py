@@ -15,7 +15,7 @@ Why the turn: the extraction leaves quad sides some degrees off the field,
 and the field (with sample poses, the skin's principal stretch directions,
 :mod:`~rigkit.field.quad.strain`) is what keeps corners right under
 deformation. Measured on the arm, the creature and the armadillo at 5k quads
-(docs/quad.md, ``bench/quad_relax.py``): squaring alone lowers the corner
+(docs/quad.md, ``bench/quad_settings.py --study relax``): squaring alone lowers the corner
 deviation by 8-14 % but lets the joints deform up to 4 % more; half a turn
 lowers the joint measure on every row (with sample poses by 3-11 %) and
 keeps the corner deviation within 5 % of no relaxation.
