@@ -39,6 +39,7 @@ from rigkit.field.pipeline import FieldResult, compute_rig_field
 from rigkit.field.polyvector import FieldParams
 from rigkit.field.quad.base import QuadParams, lookup_edge_points, normalized, project_tangent
 from rigkit.field.quad.cleanup import rotate_edges
+from rigkit.field.quad.density import inscribed_radius, spacing_factor
 from rigkit.field.quad.extract import (
     catmull_clark_split,
     collapse_and_repair,
@@ -50,7 +51,6 @@ from rigkit.field.quad.extract import (
     vertex_crosses,
 )
 from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
-from rigkit.field.quad.density import inscribed_radius, spacing_factor
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.relax import square_targets
@@ -456,15 +456,14 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         FN = normalized(np.cross(Vf[Ff[:, 1]] - Vf[Ff[:, 0]], Vf[Ff[:, 2]] - Vf[Ff[:, 0]]))
         A = np.bincount(Ff.ravel(), weights=np.repeat(face_areas(Vf, Ff) / 3.0, 3), minlength=len(Vf))
         E = unique_edges(Ff.ravel(), Ff[:, [1, 2, 0]].ravel(), len(Vf))
+        h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())  # the fine edge length
         if params.orientation_smoothing > 0:
-            h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
             Q = smooth_crosses(N, Q, E, A, int(np.ceil((params.orientation_smoothing * s / h) ** 2)))
         levels, parents = build_hierarchy(Level(Vf, N, Q, A, E))
     radius = None
     if params.thin_parts > 0:
         with st.stage("thickness"):  # the balls that matter are below a few lattice cells
             radius = inscribed_radius(Vf, N, cap=4.0 * s / params.thin_parts)
-            h = float(np.linalg.norm(Vf[E[:, 0]] - Vf[E[:, 1]], axis=1).mean())
 
             def factor(s):  # finer where the surface is thin, averaged over about a cell
                 return spacing_factor(radius, s, E, A, int(np.ceil((s / h) ** 2)), params.thin_parts)

@@ -149,7 +149,7 @@ def edge_spacing(s, E: np.ndarray) -> np.ndarray:
     return np.full(len(E), float(s)) if s.ndim == 0 else 0.5 * (s[E[:, 0]] + s[E[:, 1]])
 
 
-def smooth_positions(lv: Level, O: np.ndarray, s: float, iterations: int) -> np.ndarray:
+def smooth_positions(lv: Level, O: np.ndarray, s, iterations: int) -> np.ndarray:
     """``iterations`` damped Jacobi sweeps of the position field on one level.
 
     Parameters
