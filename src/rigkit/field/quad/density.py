@@ -124,7 +124,7 @@ def spacing_factor(radius: np.ndarray, s: float, E: np.ndarray, A: np.ndarray, p
     i = np.concatenate([E[:, 0], E[:, 1], np.arange(n)])
     j = np.concatenate([E[:, 1], E[:, 0], np.arange(n)])
     w = A[j]
-    den = np.bincount(i, weights=w, minlength=n)
+    den = np.maximum(np.bincount(i, weights=w, minlength=n), 1e-300)  # a zero-area spot gets f = 1, not NaN
     for _ in range(passes):
         g = np.bincount(i, weights=w * g[j], minlength=n) / den
     return np.exp(g)
