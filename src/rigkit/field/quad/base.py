@@ -67,11 +67,12 @@ class QuadParams(Params):
         mesh (or farther than it was): thin parts (toes, fingers) keep their
         quads; 0 turns the guard off.
     thin_parts : float
-        Local density (:mod:`rigkit.field.quad.density`): the lattice spacing
-        is kept below this many times the radius of the largest ball inside
-        the surface at each point (down to a quarter of the uniform spacing),
-        so that thin parts (fingers, toes, ears) get enough cells around
-        them; 0 keeps the spacing uniform.
+        Local density (:mod:`rigkit.field.quad.density`): the output's quad
+        edges are kept below half this many times the radius of the largest
+        ball inside the surface at each point (the split's lattice spacing
+        below this many radii, the T-join's below half as many; down to a
+        quarter of the uniform spacing), so that thin parts (fingers, toes,
+        ears) get enough quads around them; 0 keeps the spacing uniform.
     """
 
     faces: int = 5000

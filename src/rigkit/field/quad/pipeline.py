@@ -462,11 +462,13 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         levels, parents = build_hierarchy(Level(Vf, N, Q, A, E))
     radius = None
     if params.thin_parts > 0:
+        # the same output quads around a thin part either way: a split lattice cell is two output edges
+        per_radius = params.thin_parts * (1.0 if split else 0.5)
         with st.stage("thickness"):  # the balls that matter are below a few lattice cells
-            radius = inscribed_radius(Vf, N, cap=4.0 * s / params.thin_parts)
+            radius = inscribed_radius(Vf, N, cap=4.0 * s / per_radius)
 
             def factor(s):  # finer where the surface is thin, averaged over about a cell
-                return spacing_factor(radius, s, E, A, int(np.ceil((s / h) ** 2)), params.thin_parts)
+                return spacing_factor(radius, s, E, A, int(np.ceil((s / h) ** 2)), per_radius)
 
             # the count goes with the integral of (s f)^-2: widen the first spacing to match it
             s0 = s
