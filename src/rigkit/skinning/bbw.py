@@ -469,8 +469,8 @@ def _box_qp_active_set(red: _Reduced, f: np.ndarray, x0: np.ndarray, lo=0.0, hi=
 PARALLEL_MIN_FREE = 3000
 
 
-#: What a bounds worker imports while the parent is still tetrahedralising.
-_WORKER_MODULES = ("scipy.sparse", "sksparse.cholmod", "rigkit.skinning.bbw") if HAVE_CHOLMOD else ("scipy.sparse", "rigkit.skinning.bbw")
+#: What a bounds worker imports while the parent is still tetrahedralising (a missing one is skipped).
+_WORKER_MODULES = ("scipy.sparse", "sksparse.cholmod", "rigkit.skinning.bbw")
 
 
 def _bound_bone(shared, j):

@@ -30,7 +30,7 @@ import numpy as np
 
 from rigkit.core.topology import graph_components, half_edges
 from rigkit.field.quad.base import lookup_edge_points, normalized, polygon_defects, project_tangent, rosy4_average
-from rigkit.field.quad.position import edge_spacing, middle_point, unique_edges
+from rigkit.field.quad.position import edge_spacing, lattice_coords, middle_point, unique_edges
 
 
 def lattice_offsets(V, N, Q, O, E, s) -> np.ndarray:
@@ -57,11 +57,9 @@ def lattice_offsets(V, N, Q, O, E, s) -> np.ndarray:
     T = np.cross(N, Q)
     mid = middle_point(V[i], N[i], V[j], N[j])
     s = edge_spacing(s, E)
-    di = mid - O[i]
-    ai = np.stack([np.rint((Q[i] * di).sum(1) / s), np.rint((T[i] * di).sum(1) / s)], 1)
+    ai = lattice_coords(O[i], Q[i], T[i], mid, s)
     oi = O[i] + s[:, None] * (ai[:, :1] * Q[i] + ai[:, 1:] * T[i])
-    dj = oi - O[j]
-    aj = np.stack([np.rint((Q[j] * dj).sum(1) / s), np.rint((T[j] * dj).sum(1) / s)], 1)
+    aj = lattice_coords(O[j], Q[j], T[j], oi, s)
     # q_j ~ R^k q_i (R: 90-degree turn about n_i); then (x, y) in j's frame is R^k (x, y) in i's
     c = np.stack([(Q[j] * Q[i]).sum(1), (Q[j] * T[i]).sum(1), -(Q[j] * Q[i]).sum(1), -(Q[j] * T[i]).sum(1)], 1)
     k = np.argmax(c, axis=1)

@@ -130,11 +130,22 @@ def lattice_round(O, Q, T, P, s) -> np.ndarray:
     ...               np.array([[1.4, -0.6, 0]]), 1.0).tolist()
     [[1.0, -1.0, 0.0]]
     """
-    d = P - O
     s = np.asarray(s, dtype=np.float64)
-    a = np.rint((Q * d).sum(1) / s)
-    b = np.rint((T * d).sum(1) / s)
-    return O + (s[:, None] if s.ndim else s) * (a[:, None] * Q + b[:, None] * T)
+    ab = lattice_coords(O, Q, T, P, s)
+    return O + (s[:, None] if s.ndim else s) * (ab[:, :1] * Q + ab[:, 1:] * T)
+
+
+def lattice_coords(O, Q, T, P, s) -> np.ndarray:
+    """Integer coordinates ``(a, b)`` (as floats) of the point of each lattice ``O + s (a Q + b T)`` nearest ``P``.
+
+    Examples
+    --------
+    >>> lattice_coords(np.zeros((1, 3)), np.array([[1.0, 0, 0]]), np.array([[0.0, 1, 0]]),
+    ...                np.array([[1.4, -0.6, 0]]), 1.0).tolist()
+    [[1.0, -1.0]]
+    """
+    d = P - O
+    return np.stack([np.rint((Q * d).sum(1) / s), np.rint((T * d).sum(1) / s)], 1)
 
 
 def edge_spacing(s, E: np.ndarray) -> np.ndarray:
