@@ -188,6 +188,28 @@ def test_smoothing_keeps_the_input_covered(capsule_case):
         assert np.abs(X - X0).max() > 0.05 * h  # and it did smooth
 
 
+def test_bumps_below_the_detail_guard_do_not_spoil_the_quads():
+    """Bumps a quad cannot resolve (0.17 quad edges high) leave the corners as square as on the smooth capsule.
+
+    The tip snap moves quad vertices onto such bumps; held there for the relaxation they took the corner
+    deviation from 4.7 to 7.4 degrees (smooth capsule: 5.5)."""
+    from rigkit.core.operators import vertex_normals
+    from rigkit.field import compute_rig_field
+    from tests.field.quad.conftest import two_bone_rig
+
+    smooth = capsule(sides=80, rings=80)
+    P = smooth.V
+    bump = 0.012 * np.sin(2 * np.pi * P[:, 0] / 0.06) * np.sin(2 * np.pi * P[:, 1] / 0.06) * np.sin(
+        2 * np.pi * P[:, 2] / 0.06 + 0.3)
+    bumpy = Mesh(P + bump[:, None] * vertex_normals(P, smooth.F), smooth.F)
+    dev = {}
+    for name, mesh in (("smooth", smooth), ("bumpy", bumpy)):
+        q = quad_mesh(mesh, compute_rig_field(mesh, two_bone_rig(), skinning="heat").raw, QuadParams(faces=600))
+        check_valid(q, 600)
+        dev[name] = q.stats["angle_deviation_mean_deg"]
+    assert dev["bumpy"] < 1.1 * dev["smooth"], dev
+
+
 def test_keep_detail_keeps_the_hand_of_the_arm(arm):
     """On the arm at 2.5k quads the smoothing used to pull the quads off the hand's tip (Hausdorff 1.6 %)."""
     from rigkit.field import compute_rig_field

@@ -188,8 +188,9 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     First ``steps`` uniform-Laplacian steps; then :func:`snap_features`
     puts back tips the smoothing rounded off; then ``relax`` steps towards
     the field-turned squares of :func:`~rigkit.field.quad.relax.square_targets`
-    (``align``, ``raw``: the turn and the field on ``(V, F)``), the snapped
-    tips held. A step is kept only where it folds no quad (scaled Jacobian
+    (``align``, ``raw``: the turn and the field on ``(V, F)``); the snapped
+    vertices are not held there (with ``detail``, the guard below keeps those
+    on a tip that sticks out). A step is kept only where it folds no quad (scaled Jacobian
     stays > :data:`FOLD` at every corner of the quads around a vertex; a
     relaxation step must also not take a quad's smallest one below
     min(:data:`SNAP_KEEP`, what it was)); vertices of quads it would spoil
@@ -222,7 +223,7 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
     Tq, owner = fan_triangulate(QF)
 
-    def guarded_steps(X, f, count, goal_of, pinned, keep=None):
+    def guarded_steps(X, f, count, goal_of, keep=None):
         """``count`` steps towards ``goal_of(X)``. A vertex stays where a step would fold one of its quads
         (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
         take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
@@ -232,7 +233,6 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
             folded0 = vertices_of(q0 <= FOLD)
             FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
             _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X) - X, FN), tree)
-            Y[pinned], f2[pinned] = X[pinned], f[pinned]
             if detail > 0:  # input vertices a step could leave farther than detail * h from the quads
                 d0, c0, _ = closest_points(X, Tq, V)
                 # a distance can grow by no more than the move of the closest quad's corners
@@ -259,12 +259,12 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
             X, f = Y, f2
         return X, f
 
-    X, f = guarded_steps(X, f, steps, lambda Y: Aj @ Y / deg[:, None], np.zeros(n, bool))
+    X, f = guarded_steps(X, f, steps, lambda Y: Aj @ Y / deg[:, None])
+    # the tips put back are not held: the detail guard keeps a vertex on a tip that sticks out, and lets one
+    # that went onto a bump of the surface go (held, those bumps cost the armadillo 3.5 degrees of corner deviation)
     snapped = snap_features(X, QF, V, F, tree)
-    pinned = np.any(snapped != X, axis=1)  # tips put back stay where they are
     f = closest_points(V, F, snapped, tree)[1] if relax else f
-    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), pinned,
-                         keep=SNAP_KEEP)
+    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), keep=SNAP_KEEP)
     return untangle(X, QF, V, F, Aj, deg, tree)
 
 
