@@ -65,6 +65,7 @@ from rigkit.field import compute_rig_field
 from rigkit.field.quad import QuadParams, quad_mesh
 from rigkit.field.quad.base import normalized
 from rigkit.field.quad.metrics import closest_points, corner_measures, surface_normals_at
+from rigkit.field.quad.relax import joint_zone
 from rigkit.field.quad.strain import bend_poses, blend_with_field, main_joints, strain_crosses, subtree_mask
 from rigkit.io import read_dmat, read_mesh, read_tgf, write_mesh
 from rigkit.skinning.deform import pose_vertices
@@ -246,7 +247,7 @@ def deformation(X, polys, V, F, W, skel, pose_sets: dict) -> dict:
 def measured_quad_mesh(mesh, raw, params, W, skel, pose_sets):
     """``quad_mesh(mesh, raw, params)``: its time, :func:`polygon_quality` and :func:`deformation` under ``pose_sets``."""
     t = time.perf_counter()
-    q = quad_mesh(mesh, raw, params)
+    q = quad_mesh(mesh, raw, params, joint_zone=joint_zone(mesh.F, W))
     tm = time.perf_counter() - t
     polys = [list(x) for x in q.QF]
     return tm, polygon_quality(q.V, polys, mesh.V, mesh.F), deformation(q.V, polys, mesh.V, mesh.F, W, skel, pose_sets)
@@ -307,7 +308,7 @@ def main(argv=None) -> int:
                     for label, r, extra in (("rigkit quad", field.raw, 0.0), ("rigkit quad + poses", raw_strain, t_strain),
                                             ("rigkit quad + 2-axis poses", raw_around, 0.0)):
                         t = time.perf_counter()
-                        q = quad_mesh(mesh, r, QuadParams(faces=count, pure_quad=how))
+                        q = quad_mesh(mesh, r, QuadParams(faces=count, pure_quad=how), joint_zone=joint_zone(mesh.F, W))
                         entries.append((label + tag, q.V, [list(x) for x in q.QF], time.perf_counter() - t + extra))
                 if py is not None:
                     for method in ("im-default", "im-extrinsic", "im-purequad", "quadriflow"):

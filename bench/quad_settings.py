@@ -10,8 +10,9 @@ bends, the input's weights interpolated)::
     .venv/bin/python bench/quad_settings.py --study thin_parts --counts 2500 5000
     .venv/bin/python bench/quad_settings.py --study valence_cleanup --only arm creature --pure-quad tjoin
 
-``relax``: off, squares only, turned half-way onto the field (the default) and
-fully (``QuadParams.relax`` / ``relax_align``). ``thin_parts``: a uniform
+``relax``: off, squares only, turned 0.5, 0.75 and fully onto the field in
+the joints' blend zones (``QuadParams.relax`` / ``relax_align``; the zone from
+the input's weights, as ``rigkit quad`` does). ``thin_parts``: a uniform
 lattice (0) against the default 2.4 (``QuadParams.thin_parts``).
 ``valence_cleanup``: the edge-rotation clean-up off (the default) and at
 ``--rounds`` rounds.
@@ -36,7 +37,8 @@ def studies(rounds: int) -> dict:
     """The settings each study compares, as QuadParams keywords."""
     return {
         "relax": {"off": dict(relax=0, relax_align=0.0), "squares only": dict(relax=30, relax_align=0.0),
-                  "align 0.5 (default)": dict(relax=30, relax_align=0.5), "align 1": dict(relax=30, relax_align=1.0)},
+                  "align 0.5": dict(relax=30, relax_align=0.5), "align 0.75": dict(relax=30, relax_align=0.75),
+                  "align 1": dict(relax=30, relax_align=1.0)},
         "thin_parts": {"uniform (0)": dict(thin_parts=0.0), "2.4 (default)": dict(thin_parts=2.4)},
         "valence_cleanup": {"off (default)": dict(valence_cleanup=0), f"{rounds} rounds": dict(valence_cleanup=rounds)},
     }

@@ -166,6 +166,29 @@ def test_relaxation_squares_the_quads_and_turns_them_onto_the_field(capsule_case
     assert runs[30, 1.0]["field_deviation_mean_deg"] < runs[30, 0.0]["field_deviation_mean_deg"]
 
 
+def test_joint_zone_turns_the_quads_onto_the_field_only_where_the_skin_blends(capsule_case):
+    """``joint_zone``: 0 on the capsule's rigid ends, 1 at its joint; a zone of zeros only squares the quads
+    (the same mesh as ``relax_align = 0``), a zone of ones is ``relax_align`` everywhere; a bad zone is refused."""
+    from rigkit.field.quad.relax import joint_zone
+
+    mesh, _, field = capsule_case
+    zone = joint_zone(mesh.F, field.W)
+    z = mesh.V[mesh.F].mean(axis=1)[:, 2]
+    assert zone[np.abs(z) > 0.8].max() == 0.0 and zone[np.abs(z) < 0.05].min() == 1.0
+    p = QuadParams(faces=600)
+    zero = quad_mesh(mesh, field.raw, p, joint_zone=np.zeros(len(mesh.F)))
+    square = quad_mesh(mesh, field.raw, p.replace(relax_align=0.0))
+    assert np.array_equal(zero.V, square.V) and np.array_equal(zero.QF, square.QF)
+    one = quad_mesh(mesh, field.raw, p, joint_zone=np.ones(len(mesh.F)))
+    plain = quad_mesh(mesh, field.raw, p)
+    assert np.array_equal(one.V, plain.V)
+    assert not np.array_equal(zero.V, plain.V)  # the turn does something here
+    part = quad_mesh(mesh, field.raw, p, joint_zone=zone)
+    check_valid(part, 600)
+    with pytest.raises(InputError, match="joint zone"):
+        quad_mesh(mesh, field.raw, p, joint_zone=np.full(len(mesh.F), 2.0))
+
+
 def test_smoothing_keeps_the_input_covered(capsule_case):
     """``keep_detail``: no smoothing or relaxation step leaves an input vertex farther than that many quad edges
     from the quad mesh (or farther than it was), where no quad was folded."""

@@ -60,7 +60,9 @@ class QuadParams(Params):
         projected onto the input, folding nothing; 0 turns it off.
     relax_align : float
         How far (0..1) the relaxation's squares are turned onto the field's
-        directions (0: squared up only).
+        directions in the joints' blend zones (``joint_zone`` of
+        :func:`~rigkit.field.quad.pipeline.quad_mesh`; everywhere when no
+        zone is given); elsewhere they are only squared up.
     keep_detail : float
         A smoothing or relaxation step is not taken where it would leave an
         input vertex farther than this many mean quad edges from the quad
@@ -86,7 +88,7 @@ class QuadParams(Params):
     pure_quad: str = "split"
     valence_cleanup: int = 0
     relax: int = 30
-    relax_align: float = 0.5
+    relax_align: float = 0.75
     keep_detail: float = 0.4
     thin_parts: float = 2.4
 

@@ -53,7 +53,7 @@ from rigkit.field.quad.extract import (
 from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
-from rigkit.field.quad.relax import square_targets
+from rigkit.field.quad.relax import joint_zone, square_targets
 from rigkit.field.quad.strain import bend_poses, blend_with_field, strain_crosses
 from rigkit.field.quad.tjoin import pure_quads
 from rigkit.skinning import compute_weights
@@ -406,7 +406,7 @@ def next_spacing(tried: list, target: int) -> float:
     return nxt
 
 
-def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source=None,
+def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source=None, joint_zone=None,
               progress: ProgressFn = None) -> QuadResult:
     """Pure-quad, closed, manifold mesh of ``mesh`` whose quads follow the 4-direction field ``raw``.
 
@@ -420,6 +420,12 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
     params : QuadParams, optional
     field_source : str, optional
         Named in errors about ``raw`` (the field file).
+    joint_zone : (m,) float, optional
+        Per input face, 0..1, how much it lies in a joint's blend zone
+        (:func:`rigkit.field.quad.relax.joint_zone` of the skinning weights):
+        the relaxation turns its squares ``relax_align`` of the way onto the
+        field there and only squares them up where the zone is 0. ``None``:
+        ``relax_align`` everywhere.
     progress : callable(str), optional
 
     Returns
@@ -438,6 +444,13 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
     with st.stage("check"):
         check_input_mesh(V, F, mesh.source)
         raw = np.asarray(raw, dtype=np.float64)
+        align = params.relax_align
+        if joint_zone is not None:
+            joint_zone = np.asarray(joint_zone, dtype=np.float64)
+            if joint_zone.shape != (len(F),) or not np.all((joint_zone >= 0) & (joint_zone <= 1)):
+                raise InputError(f"the joint zone needs one value in [0, 1] per face ({len(F)}), "
+                                 f"got shape {joint_zone.shape}")
+            align = align * joint_zone
         area = float(face_areas(V, F).sum())
         target = params.faces if params.faces > 0 else max(24, int(round(area / params.edge_length ** 2)))
         split = params.pure_quad == "split"  # the lattice at twice the output's edge length, then split
@@ -516,7 +529,7 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
                 QF, _ = rotate_edges(X, QF, VN, params.valence_cleanup)
         with st.stage("smooth"):
             X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax,
-                                  align=params.relax_align, raw=raw, detail=params.keep_detail)
+                                  align=align, raw=raw, detail=params.keep_detail)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
         return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
 
@@ -570,7 +583,10 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
         A field read from a file (:func:`rigkit.io.directional.read_rawfield`);
         ``None`` computes the rig-guided field (:func:`rigkit.field.compute_rig_field`).
     W : (n, b) float, optional
-        Weights of the input mesh for the field; ``None`` computes them with ``skinning``.
+        Weights of the input mesh for the field; ``None`` computes them with
+        ``skinning`` (with a given ``raw`` and no poses, none are computed).
+        They also set where the relaxation turns the quads onto the field
+        (``joint_zone`` of :func:`quad_mesh`); without weights, everywhere.
     skinning : {"bbw", "heat"}
         Weight method for the field (when ``W`` is None) and for the quad mesh.
     field_params : FieldParams, optional
@@ -604,17 +620,19 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
                                           progress=progress)
             raw = field_res.raw
     strain_share = None
+    if W is None and field_res is not None:
+        W = field_res.W
     if poses or bend_deg:
         with st.stage("strain"):
             params = QuadParams() if params is None else params
             if W is None:
-                W = field_res.W if field_res is not None else compute_weights(mesh, skeleton, skinning,
-                                                                              progress=progress).W
+                W = compute_weights(mesh, skeleton, skinning, progress=progress).W
             poses = list(poses or []) + (bend_poses(skeleton, W, bend_deg, axes=2) if bend_deg else [])
             zs = strain_crosses(mesh.V, mesh.F, W, skeleton, poses)
             raw, strain_share = blend_with_field(mesh.V, mesh.F, raw, zs, params.strain_kappa)
     with st.stage("quad"):
-        quad = quad_mesh(mesh, raw, params, field_source=field_source, progress=progress)
+        quad = quad_mesh(mesh, raw, params, field_source=field_source, progress=progress,
+                         joint_zone=None if W is None else joint_zone(mesh.F, W))
     Wq = None
     if skin_result:
         with st.stage("skinning"):

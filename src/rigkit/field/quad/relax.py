@@ -14,11 +14,15 @@ quads' targets.
 Why the turn: the extraction leaves quad sides some degrees off the field,
 and the field (with sample poses, the skin's principal stretch directions,
 :mod:`~rigkit.field.quad.strain`) is what keeps corners right under
-deformation. Measured on the arm, the creature and the armadillo at 5k quads
-(docs/quad.md, ``bench/quad_settings.py --study relax``): squaring alone lowers the corner
-deviation by 8-14 % but lets the joints deform up to 4 % more; half a turn
-lowers the joint measure on every row (with sample poses by 3-11 %) and
-keeps the corner deviation within 5 % of no relaxation.
+deformation. That matters only where the skin bends, so ``align`` can be
+given per input face: :func:`joint_zone` of the skinning weights (0 on rigid
+parts, where a square is all a quad needs; 1 where bones blend). Measured on
+the arm, the creature and the armadillo at 5k quads (docs/quad.md,
+``bench/quad_settings.py --study relax``): squaring alone gives the lowest
+corner deviation but lets the joints deform up to 14 % more with sample
+poses; turning by 0.75 in the joint zone lowers the joint measure by
+0.3-4.6 % against half a turn everywhere, the corner deviation within
+-0.3..+0.35 degrees.
 """
 
 from __future__ import annotations
@@ -48,11 +52,34 @@ def field_angle(raw_at: np.ndarray, e1: np.ndarray, e2: np.ndarray) -> np.ndarra
     return np.angle(z) / 4.0
 
 
-def square_targets(X, QF, V, F, raw, align: float, tree=None) -> np.ndarray:
+#: a face whose largest bone weight is at least this is rigid (zone 0); at most JOINT_FULL, fully in a joint (zone 1)
+RIGID_WEIGHT = 0.99
+JOINT_FULL = 0.9
+
+
+def joint_zone(F: np.ndarray, W: np.ndarray) -> np.ndarray:
+    """How much each face (m,) lies in a joint's blend zone, 0..1, from the skinning weights ``W`` (n, b).
+
+    ``1 - w`` ramped between :data:`RIGID_WEIGHT` and :data:`JOINT_FULL`,
+    ``w`` the largest of the face's mean bone weights: 0 where one bone moves
+    the face alone (rigid, nothing to deform), 1 where two or more blend.
+
+    Examples
+    --------
+    >>> W = np.array([[1.0, 0.0], [1.0, 0.0], [1.0, 0.0], [0.5, 0.5]])
+    >>> joint_zone(np.array([[0, 1, 2], [1, 2, 3]]), W).round(3).tolist()
+    [0.0, 1.0]
+    """
+    top = np.asarray(W, dtype=np.float64)[F].mean(axis=1).max(axis=1)
+    return np.clip((RIGID_WEIGHT - top) / (RIGID_WEIGHT - JOINT_FULL), 0.0, 1.0)
+
+
+def square_targets(X, QF, V, F, raw, align, tree=None) -> np.ndarray:
     """Each vertex's target position (n, 3): the mean over its quads of the field-turned best-fit squares' corners.
 
     ``raw`` (m, k, 3): the field on the input ``(V, F)``; with ``align = 0``
-    it is not read (pass None).
+    it is not read (pass None). ``align``: one number, or one per input face
+    (each quad takes that of the input face nearest its centre).
 
     Examples
     --------
@@ -75,11 +102,12 @@ def square_targets(X, QF, V, F, raw, align: float, tree=None) -> np.ndarray:
     D = P - c[:, None]
     z = (D * e1[:, None]).sum(2) + 1j * (D * e2[:, None]).sum(2)
     s = (np.conj(_SQUARE)[None] * z).sum(axis=1) / 4.0
-    if align > 0:
+    if np.any(np.asarray(align) > 0):
         _, f, _ = closest_points(V, F, c, tree)
+        a = align[f] if np.ndim(align) else align
         # the square's sides run at arg(s) + 45 degrees; turn them towards the field's nearest direction
         off = np.mod(field_angle(raw[f], e1, e2) - np.angle(s), np.pi / 2) - np.pi / 4
-        s = s * np.exp(1j * align * off)
+        s = s * np.exp(1j * a * off)
     W = s[:, None] * _SQUARE[None]
     T = c[:, None] + W.real[..., None] * e1[:, None] + W.imag[..., None] * e2[:, None]
     n = len(X)
