@@ -185,8 +185,10 @@ def test_joint_zone_turns_the_quads_onto_the_field_only_where_the_skin_blends(ca
     assert not np.array_equal(zero.V, plain.V)  # the turn does something here
     part = quad_mesh(mesh, field.raw, p, joint_zone=zone)
     check_valid(part, 600)
-    with pytest.raises(InputError, match="joint zone"):
+    with pytest.raises(InputError, match="in \\[0, 1\\]"):
         quad_mesh(mesh, field.raw, p, joint_zone=np.full(len(mesh.F), 2.0))
+    with pytest.raises(InputError, match="one value per face"):
+        quad_mesh(mesh, field.raw, p, joint_zone=zone[1:])
 
 
 def test_smoothing_keeps_the_input_covered(capsule_case):
@@ -215,7 +217,7 @@ def test_bumps_below_the_detail_guard_do_not_spoil_the_quads():
     """Bumps a quad cannot resolve (0.17 quad edges high) leave the corners as square as on the smooth capsule.
 
     The tip snap moves quad vertices onto such bumps; held there for the relaxation they took the corner
-    deviation from 4.7 to 7.4 degrees (smooth capsule: 5.5)."""
+    deviation from 4.7 to 7.4 degrees (smooth capsule: 5.5; at relax_align 0.5). Now 5.3 against 6.2."""
     from rigkit.core.operators import vertex_normals
     from rigkit.field import compute_rig_field
     from tests.field.quad.conftest import two_bone_rig

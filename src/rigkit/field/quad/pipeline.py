@@ -447,9 +447,10 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
         align = params.relax_align
         if joint_zone is not None:
             joint_zone = np.asarray(joint_zone, dtype=np.float64)
-            if joint_zone.shape != (len(F),) or not np.all((joint_zone >= 0) & (joint_zone <= 1)):
-                raise InputError(f"the joint zone needs one value in [0, 1] per face ({len(F)}), "
-                                 f"got shape {joint_zone.shape}")
+            if joint_zone.shape != (len(F),):
+                raise InputError(f"the joint zone needs one value per face ({len(F)}), got shape {joint_zone.shape}")
+            if not np.all((joint_zone >= 0) & (joint_zone <= 1)):
+                raise InputError("the joint zone's values must lie in [0, 1] (and be finite)")
             align = align * joint_zone
         area = float(face_areas(V, F).sum())
         target = params.faces if params.faces > 0 else max(24, int(round(area / params.edge_length ** 2)))
