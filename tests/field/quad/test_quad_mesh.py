@@ -235,6 +235,22 @@ def test_bumps_below_the_detail_guard_do_not_spoil_the_quads():
     assert dev["bumpy"] < 1.1 * dev["smooth"], dev
 
 
+def test_a_missed_part_makes_it_retry_and_keep_the_least_wrong_try(capsule_case, monkeypatch):
+    """With every input vertex counted as missed (``MISSED_EDGES = 0``) the mesher retries at other spacings
+    and keeps the try that covers the input best: never worse than without retries."""
+    import rigkit.field.quad.pipeline as pipeline
+
+    mesh, _, field = capsule_case
+    p = QuadParams(faces=600)
+    monkeypatch.setattr(pipeline, "MISSED_EDGES", float("inf"))
+    once = quad_mesh(mesh, field.raw, p)
+    monkeypatch.setattr(pipeline, "MISSED_EDGES", 0.0)
+    retried = quad_mesh(mesh, field.raw, p)
+    assert len(retried.calibration) > len(once.calibration)  # it did retry
+    check_valid(retried, 600)
+    assert pipeline.uncovered(retried.V, retried.QF, mesh.V) <= pipeline.uncovered(once.V, once.QF, mesh.V)
+
+
 def test_keep_detail_keeps_the_hand_of_the_arm(arm):
     """On the arm at 2.5k quads the smoothing used to pull the quads off the hand's tip (Hausdorff 1.6 %)."""
     from rigkit.field import compute_rig_field

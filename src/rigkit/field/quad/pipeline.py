@@ -8,8 +8,10 @@ component), ``orientation`` (:mod:`~rigkit.field.quad.orientation`),
 times with the lattice spacing rescaled by ``sqrt(quads / target)`` until
 the count is within ``tolerance``), ``smooth`` (tangential Laplacian steps,
 each projected back onto the input; a step that would fold a quad is not
-taken; if a quad stays folded, ``position``, ``extract`` and ``smooth`` are
-redone at a spacing 1 %, 2 % off, at most :data:`RETRIES` times) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
+taken; if a quad stays folded or an input vertex is more than
+:data:`MISSED_EDGES` quad edges from the quads, ``position``, ``extract``
+and ``smooth`` are redone at a spacing 1 %, 2 % off, at most :data:`RETRIES`
+times) and ``metrics`` (:func:`~rigkit.field.quad.metrics.quad_stats`).
 
 The lattice spacing ``s`` is the side of the extracted quad-dominant mesh's
 quads. With ``pure_quad="split"`` (default) every face is split once
@@ -65,7 +67,10 @@ TJOIN_SPACING = 1.2
 #: most rounds of :func:`untangle`
 UNTANGLE_ROUNDS = 60
 #: re-extractions at spacings 1 %, 2 % ... off the calibrated one when quads stay folded after untangling
+#: or a part of the input is missed
 RETRIES = 4
+#: an input vertex farther than this many mean quad edges from the quad mesh is a missed part (a finger tip)
+MISSED_EDGES = 1.5
 
 
 @dataclass(eq=False)
@@ -266,6 +271,20 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     f = closest_points(V, F, snapped, tree)[1] if relax else f
     X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), keep=SNAP_KEEP)
     return untangle(X, QF, V, F, Aj, deg, tree)
+
+
+def uncovered(X, QF, V) -> float:
+    """Distance of the input vertex ``V`` farthest from the quad mesh ``(X, QF)``, in mean quad edges.
+
+    Examples
+    --------
+    >>> X = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    >>> uncovered(X, np.array([[0, 1, 2, 3]]), np.array([[0.5, 0.5, 2.0]]))
+    2.0
+    """
+    T, _ = fan_triangulate(QF)
+    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    return float(np.sqrt(closest_points(X, T, V)[0].max())) / h
 
 
 def snap_features(X, QF, V, F, tree, rounds: int = 6, far: float = 0.2) -> np.ndarray:
@@ -532,7 +551,8 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             X = smooth_on_surface(X, QF, V, F, params.smoothing, tree=tree, relax=params.relax,
                                   align=align, raw=raw, detail=params.keep_detail)
             _, sj = corner_measures(X, QF, surface_normals_at(V, F, X, QF, tree))
-        return X, QF, int(np.count_nonzero(sj.min(axis=1) <= 0))
+            # what is wrong with a try, worst first: folded quads, then how far a missed part sticks out
+            return X, QF, (int(np.count_nonzero(sj.min(axis=1) <= 0)), max(0.0, uncovered(X, QF, V) - MISSED_EDGES))
 
     best = None
     calibration = []
@@ -544,17 +564,18 @@ def quad_mesh(mesh: Mesh, raw, params: QuadParams | None = None, *, field_source
             break
         s = next_spacing(calibration, target)
     err, s, X, QF, info, splits = best
-    X, QF, inverted = smooth(X, QF)
-    # a fold the untangling could not undo (thin parts): re-extract at a slightly other spacing
-    for k in range(RETRIES if inverted else 0):
+    X, QF, wrong = smooth(X, QF)
+    # a fold the untangling could not undo, or a thin part the lattice missed: re-extract at a slightly
+    # other spacing, keep the least wrong try
+    for k in range(RETRIES if wrong > (0, 0.0) else 0):
         tried = extract_at(best[1] * (1.0 + 0.01 * (k // 2 + 1) * (-1) ** k))
         if tried[0] > max(params.tolerance, err):
             continue
-        Xr, QFr, inv_r = smooth(tried[2], tried[3])
-        if inv_r < inverted:
+        Xr, QFr, wrong_r = smooth(tried[2], tried[3])
+        if wrong_r < wrong:
             err, s, _, _, info, splits = tried
-            X, QF, inverted = Xr, QFr, inv_r
-        if inverted == 0:
+            X, QF, wrong = Xr, QFr, wrong_r
+        if wrong == (0, 0.0):
             break
     with st.stage("metrics"):
         stats = quad_stats(X, QF, V, F, raw, tree=tree)
