@@ -555,11 +555,12 @@ def bbw_solve(
         ``iterations`` per weight, ``converged``, ``kkt_residual`` per weight
         (the largest diagonal-scaled violation of the optimality conditions
         at the returned weights: gradient on free variables, wrong-sign
-        multipliers at the bounds), and stage times ``operators``,
+        multipliers at the bounds), and stage times ``operators`` (``blocks``
+        when ``Q`` is given: only its free and bound blocks are taken),
         ``unconstrained``, ``bounds``.
     """
     st = Stages(progress)
-    st.start("operators")
+    st.start("operators" if Q is None else "blocks")  # a given Q is only cut into its free/bound blocks
     N, m = TV.shape[0], bc.shape[1]
     if Q is None:
         Q = biharmonic_operator(TV, TT)
@@ -727,8 +728,8 @@ def bbw_weights(
     if not all(r["converged"] for r in runs):
         warnings.append("BBW active set did not converge within max_iter; weights are approximate")
     timings = st.finish()
-    built = timings["operators"]  # Q, once; the solve adds its blocks of it
-    timings["operators"] = built + stats["operators"]
+    built = timings["operators"]  # Q, once; the solve adds taking its blocks
+    timings["operators"] = built + stats["blocks"]
     for k in ("unconstrained", "bounds"):
         timings[k] = stats[k]
     timings["solve"] = built + stats["total"]
