@@ -118,6 +118,17 @@ def field_deviation(X, QF, V, F, raw, tree=None) -> np.ndarray:
     return 45.0 - np.abs(r - 45.0)
 
 
+def mean_edge(X, QF) -> float:
+    """Mean length of the quad mesh's sides (each shared side counted once per quad).
+
+    Examples
+    --------
+    >>> mean_edge(np.array([[0.0, 0, 0], [2, 0, 0], [2, 1, 0], [0, 1, 0]]), np.array([[0, 1, 2, 3]]))
+    1.5
+    """
+    return float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+
+
 def quad_stats(X, QF, V, F, raw=None, tree=None) -> dict:
     """The statistics ``rigkit quad --json`` reports for the quad mesh ``(X, QF)`` made from ``(V, F)``.
 

@@ -52,7 +52,14 @@ from rigkit.field.quad.extract import (
     pair_triangles,
     vertex_crosses,
 )
-from rigkit.field.quad.metrics import closest_points, corner_measures, quad_stats, surface_normals_at, surface_tree
+from rigkit.field.quad.metrics import (
+    closest_points,
+    corner_measures,
+    mean_edge,
+    quad_stats,
+    surface_normals_at,
+    surface_tree,
+)
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
 from rigkit.field.quad.relax import joint_zone, square_targets
@@ -225,7 +232,7 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
         out[QF[bad].ravel()] = True
         return out
 
-    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    h = mean_edge(X, QF)
     Tq, owner = fan_triangulate(QF)
 
     def guarded_steps(X, f, count, goal_of, keep=None):
@@ -283,7 +290,7 @@ def uncovered(X, QF, V) -> float:
     2.0
     """
     T, _ = fan_triangulate(QF)
-    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    h = mean_edge(X, QF)
     return float(np.sqrt(closest_points(X, T, V)[0].max())) / h
 
 
@@ -298,10 +305,10 @@ def snap_features(X, QF, V, F, tree, rounds: int = 6, far: float = 0.2) -> np.nd
     """
     from scipy.spatial import cKDTree  # deferred: only this step needs a k-d tree
 
-    h = float(np.linalg.norm(X[QF] - X[np.roll(QF, -1, axis=1)], axis=2).mean())
+    h = mean_edge(X, QF)
     n = len(X)
+    T, _ = fan_triangulate(QF)  # the quads do not change, only where their corners are
     for _ in range(rounds):
-        T, _ = fan_triangulate(QF)
         d2, _, _ = closest_points(X, T, V)
         miss = np.flatnonzero(d2 > (far * h) ** 2)
         if len(miss) == 0:
