@@ -35,10 +35,11 @@ from rigkit.io import read_dmat, read_mesh, read_tgf  # noqa: E402
 
 def studies(rounds: int) -> dict:
     """The settings each study compares, as QuadParams keywords."""
+    r = QuadParams().relax
     return {
-        "relax": {"off": dict(relax=0, relax_align=0.0), "squares only": dict(relax=30, relax_align=0.0),
-                  "align 0.5": dict(relax=30, relax_align=0.5), "align 0.75": dict(relax=30, relax_align=0.75),
-                  "align 1": dict(relax=30, relax_align=1.0)},
+        "relax": {"off": dict(relax=0, relax_align=0.0), "squares only": dict(relax=r, relax_align=0.0),
+                  "align 0.5": dict(relax=r, relax_align=0.5), "align 0.75": dict(relax=r, relax_align=0.75),
+                  "align 1": dict(relax=r, relax_align=1.0)},
         "thin_parts": {"uniform (0)": dict(thin_parts=0.0), "2.4 (default)": dict(thin_parts=2.4)},
         "valence_cleanup": {"off (default)": dict(valence_cleanup=0), f"{rounds} rounds": dict(valence_cleanup=rounds)},
     }

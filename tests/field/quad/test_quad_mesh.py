@@ -158,12 +158,45 @@ def test_relaxation_squares_the_quads_and_turns_them_onto_the_field(capsule_case
     """``relax``: squaring lowers the corner deviation; turning the squares onto the field lowers the quads' deviation from it."""
     mesh, _, field = capsule_case
     runs = {}
-    for relax, align in ((0, 0.0), (30, 0.0), (30, 1.0)):
+    r = QuadParams().relax
+    for relax, align in ((0, 0.0), (r, 0.0), (r, 1.0)):
         q = quad_mesh(mesh, field.raw, QuadParams(faces=600, relax=relax, relax_align=align))
         check_valid(q, 600)
         runs[relax, align] = q.stats
-    assert runs[30, 0.0]["angle_deviation_mean_deg"] < 0.9 * runs[0, 0.0]["angle_deviation_mean_deg"]
-    assert runs[30, 1.0]["field_deviation_mean_deg"] < runs[30, 0.0]["field_deviation_mean_deg"]
+    assert runs[r, 0.0]["angle_deviation_mean_deg"] < 0.9 * runs[0, 0.0]["angle_deviation_mean_deg"]
+    assert runs[r, 1.0]["field_deviation_mean_deg"] < runs[r, 0.0]["field_deviation_mean_deg"]
+
+
+def plane_grid(k: int, shear: float):
+    """A (k x k)-quad grid in the plane z = 0, x sheared by ``shear * y``."""
+    i, j = np.meshgrid(np.arange(k + 1.0), np.arange(k + 1.0), indexing="ij")
+    X = np.c_[(i + shear * j).ravel(), j.ravel(), np.zeros(i.size)]
+    v = (np.arange(k)[:, None] * (k + 1) + np.arange(k)[None]).ravel()
+    return X, np.c_[v, v + k + 1, v + k + 2, v + 1]
+
+
+def test_the_relaxations_global_step_squares_a_sheared_grid_at_once():
+    """``SquareSolve``: a square grid is a fixed point (up to the damping's pull, nothing to pull); a grid sheared
+    to 63-degree corners (26.6 degrees off) is within half a degree after five steps, every quad at once. Five steps
+    to the mean of the quads' squares (the Jacobi step of the same fit, what the relaxation did before) leave it
+    18.6 degrees off: the correction spreads one ring per step."""
+    from rigkit.field.quad.metrics import corner_measures
+    from rigkit.field.quad.relax import SquareSolve, square_offsets
+
+    X, QF = plane_grid(10, 0.0)
+    N = np.tile([0.0, 0.0, 1.0], (len(X), 1))
+    solver = SquareSolve(QF, len(X))
+    assert np.abs(solver.step(X, N, square_offsets(X, QF, None, None, None, 0.0)) - X).max() < 1e-9
+    X0, _ = plane_grid(10, 0.5)
+    X, J = X0, X0
+    count = np.bincount(QF.ravel())[:, None]
+    for _ in range(5):
+        X = solver.step(X, N, square_offsets(X, QF, None, None, None, 0.0))
+        T = J[QF].mean(axis=1)[:, None] + square_offsets(J, QF, None, None, None, 0.0)
+        J = np.stack([np.bincount(QF.ravel(), weights=T[..., k].ravel()) for k in range(3)], axis=1) / count
+    dev = [np.abs(corner_measures(Y, QF)[0] - 90).mean() for Y in (X0, X, J)]
+    assert dev[0] > 26.0 and dev[1] < 0.5 and dev[2] > 15.0
+    assert np.abs(X[:, 2]).max() < 1e-12  # tangential: the grid stays in its plane
 
 
 def test_joint_zone_turns_the_quads_onto_the_field_only_where_the_skin_blends(capsule_case):

@@ -55,9 +55,10 @@ class QuadParams(Params):
         (:mod:`rigkit.field.quad.cleanup`: each lowers ``sum |valence - 4|``
         and folds no quad); 0 turns the clean-up off.
     relax : int
-        Shape-relaxation steps after the smoothing: each quad is pulled
-        towards its best-fit square (:mod:`rigkit.field.quad.relax`),
-        projected onto the input, folding nothing; 0 turns it off.
+        Shape-relaxation steps after the smoothing: the quads are pulled
+        towards their best-fit squares, all at once (one sparse solve per
+        step, :mod:`rigkit.field.quad.relax`), projected onto the input,
+        folding nothing; 0 turns it off.
     relax_align : float
         How far (0..1) the relaxation's squares are turned onto the field's
         directions in the joints' blend zones (``joint_zone`` of
@@ -87,7 +88,7 @@ class QuadParams(Params):
     strain_kappa: float = 0.05
     pure_quad: str = "split"
     valence_cleanup: int = 0
-    relax: int = 30
+    relax: int = 10
     relax_align: float = 0.75
     keep_detail: float = 0.4
     thin_parts: float = 2.4

@@ -62,7 +62,7 @@ from rigkit.field.quad.metrics import (
 )
 from rigkit.field.quad.orientation import smooth_crosses, vertex_cross_field
 from rigkit.field.quad.position import Level, build_hierarchy, position_field, unique_edges
-from rigkit.field.quad.relax import joint_zone, square_targets
+from rigkit.field.quad.relax import SquareSolve, joint_zone, square_offsets
 from rigkit.field.quad.strain import bend_poses, blend_with_field, strain_crosses
 from rigkit.field.quad.tjoin import pure_quads
 from rigkit.skinning import compute_weights
@@ -198,9 +198,9 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     """Tangential smoothing of the quad mesh, each step projected onto ``(V, F)``, then untangling.
 
     First ``steps`` uniform-Laplacian steps; then :func:`snap_features`
-    puts back tips the smoothing rounded off; then ``relax`` steps towards
-    the field-turned squares of :func:`~rigkit.field.quad.relax.square_targets`
-    (``align``, ``raw``: the turn and the field on ``(V, F)``); the snapped
+    puts back tips the smoothing rounded off; then ``relax`` steps of the
+    relaxation towards the field-turned squares (:mod:`~rigkit.field.quad.relax`,
+    each a global solve, taken fully; ``align``, ``raw``: the turn and the field on ``(V, F)``); the snapped
     vertices are not held there (with ``detail``, the guard below keeps those
     on a tip that sticks out). A step is kept only where it folds no quad (scaled Jacobian
     stays > :data:`FOLD` at every corner of the quads around a vertex; a
@@ -235,8 +235,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     h = mean_edge(X, QF)
     Tq, owner = fan_triangulate(QF)
 
-    def guarded_steps(X, f, count, goal_of, keep=None):
-        """``count`` steps towards ``goal_of(X)``. A vertex stays where a step would fold one of its quads
+    def guarded_steps(X, f, count, goal_of, keep=None, rate=rate):
+        """``count`` steps, ``rate`` of the way towards ``goal_of(X, normals)``. A vertex stays where a step would fold one of its quads
         (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
         take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
         is on a folded quad. A step that does not settle in 8 rounds of holding is not taken."""
@@ -244,7 +244,7 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
         for _ in range(count):
             folded0 = vertices_of(q0 <= FOLD)
             FN = normalized(np.cross(V[F[f, 1]] - V[F[f, 0]], V[F[f, 2]] - V[F[f, 0]]))
-            _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X) - X, FN), tree)
+            _, f2, Y = closest_points(V, F, X + rate * project_tangent(goal_of(X, FN) - X, FN), tree)
             if detail > 0:  # input vertices a step could leave farther than detail * h from the quads
                 d0, c0, _ = closest_points(X, Tq, V)
                 # a distance can grow by no more than the move of the closest quad's corners
@@ -271,12 +271,14 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
             X, f = Y, f2
         return X, f
 
-    X, f = guarded_steps(X, f, steps, lambda Y: Aj @ Y / deg[:, None])
+    X, f = guarded_steps(X, f, steps, lambda Y, _: Aj @ Y / deg[:, None])
     # the tips put back are not held: the detail guard keeps a vertex on a tip that sticks out, and lets one
     # that went onto a bump of the surface go (held, those bumps cost the armadillo 3.5 degrees of corner deviation)
     snapped = snap_features(X, QF, V, F, tree)
     f = closest_points(V, F, snapped, tree)[1] if relax else f
-    X, _ = guarded_steps(snapped, f, relax, lambda Y: square_targets(Y, QF, V, F, raw, align, tree), keep=SNAP_KEEP)
+    solver = SquareSolve(QF, n)
+    X, _ = guarded_steps(snapped, f, relax, lambda Y, N: solver.step(Y, N, square_offsets(Y, QF, V, F, raw, align, tree)),
+                         keep=SNAP_KEEP, rate=1.0)
     return untangle(X, QF, V, F, Aj, deg, tree)
 
 

@@ -1,15 +1,23 @@
 """Shape relaxation of a quad mesh on the input surface: every quad pulled towards a square turned towards the field.
 
-One relaxation step, per quad (vectorised over all of them): in the quad's
-own plane, with its corners as complex numbers ``z_k`` around their mean
-``c``, the best similarity fit of the square ``c + s t_k`` (``t_k = i^k``;
-least squares: ``s = mean(conj(t_k) (z_k - c))``) gives each corner a
-target. The fit's rotation is then turned by ``align`` times the angle
+One relaxation step is a local fit and a global solve. **Local**, per quad
+(vectorised over all of them): in the quad's own plane, with its corners as
+complex numbers ``z_k`` around their mean ``c``, the best similarity fit of
+the square ``c + s t_k`` (``t_k = i^k``; least squares:
+``s = mean(conj(t_k) (z_k - c))``) gives each corner a target offset from
+the centre. The fit's rotation is then turned by ``align`` times the angle
 between the square's sides and the nearest direction of the field at the
 quad (the 4-RoSy mean of the field's vectors at the input face nearest the
 quad's centre): ``align = 0`` only squares the quads up, ``align = 1`` also
-turns each quad fully onto the field. A vertex's target is the mean of its
-quads' targets.
+turns each quad fully onto the field. **Global** (:class:`SquareSolve`):
+every vertex moves in its tangent plane by the displacement ``u`` that
+minimises, over all quads at once, the squared distance of each quad's
+centred corners to its square's offsets, plus ``DAMPING |u|^2`` (it fixes
+the translation the offsets leave free and keeps the step local): one
+sparse 2n x 2n solve. Moving every vertex to the mean of its quads' square
+corners instead (a Jacobi step of the same problem) spreads a correction by
+one ring per step; on the arm at 5k quads 30 such steps left the corner
+deviation at 6.36 degrees, 100 at 5.72, where 10 global steps give 5.34.
 
 Why the turn: the extraction leaves quad sides some degrees off the field,
 and the field (with sample poses, the skin's principal stretch directions,
@@ -20,16 +28,17 @@ parts, where a square is all a quad needs; 1 where bones blend). Measured on
 the arm, the creature and the armadillo at 5k quads (docs/quad.md,
 ``bench/quad_settings.py --study relax``): squaring alone gives the lowest
 corner deviation but lets the joints deform up to 14 % more with sample
-poses; turning by 0.75 in the joint zone lowers the joint measure by
-0.3-4.6 % against half a turn everywhere, the corner deviation within
--0.3..+0.35 degrees.
+poses; turning by 0.75 in the joint zone lowers the joint measure against
+half a turn everywhere.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 
-from rigkit.field.quad.base import normalized, project_tangent
+from rigkit.field.quad.base import normalized, project_tangent, tangent_basis
 from rigkit.field.quad.metrics import closest_points
 
 #: the square's corners as complex numbers, in the quad's corner order
@@ -74,8 +83,8 @@ def joint_zone(F: np.ndarray, W: np.ndarray) -> np.ndarray:
     return np.clip((RIGID_WEIGHT - top) / (RIGID_WEIGHT - JOINT_FULL), 0.0, 1.0)
 
 
-def square_targets(X, QF, V, F, raw, align, tree=None) -> np.ndarray:
-    """Each vertex's target position (n, 3): the mean over its quads of the field-turned best-fit squares' corners.
+def square_offsets(X, QF, V, F, raw, align, tree=None) -> np.ndarray:
+    """Each quad's field-turned best-fit square (q, 4, 3): its corners' offsets from the quad's centre.
 
     ``raw`` (m, k, 3): the field on the input ``(V, F)``; with ``align = 0``
     it is not read (pass None). ``align``: one number, or one per input face
@@ -84,15 +93,13 @@ def square_targets(X, QF, V, F, raw, align, tree=None) -> np.ndarray:
     Examples
     --------
     A rhombus in the plane, its sides at 0 and 60 degrees, squared up
-    (``align = 0``): the four targets form a square with the same centre.
+    (``align = 0``): the four offsets form a square around the centre.
 
     >>> X = np.array([[0.0, 0, 0], [1, 0, 0], [1.5, 0.866, 0], [0.5, 0.866, 0]])
-    >>> T = square_targets(X, np.array([[0, 1, 2, 3]]), None, None, None, 0.0)
-    >>> d = np.linalg.norm(T - np.roll(T, 1, axis=0), axis=1)
-    >>> bool(np.allclose(d, d[0])), bool(np.allclose((T[1] - T[0]) @ (T[3] - T[0]), 0))
-    (True, True)
-    >>> bool(np.allclose(T.mean(0), X.mean(0)))
-    True
+    >>> D = square_offsets(X, np.array([[0, 1, 2, 3]]), None, None, None, 0.0)[0]
+    >>> d = np.linalg.norm(D - np.roll(D, 1, axis=0), axis=1)
+    >>> bool(np.allclose(d, d[0])), bool(np.allclose((D[1] - D[0]) @ (D[3] - D[0]), 0)), bool(np.allclose(D.sum(0), 0))
+    (True, True, True)
     """
     P = X[QF]  # (q, 4, 3)
     c = P.mean(axis=1)
@@ -109,8 +116,52 @@ def square_targets(X, QF, V, F, raw, align, tree=None) -> np.ndarray:
         off = np.mod(field_angle(raw[f], e1, e2) - np.angle(s), np.pi / 2) - np.pi / 4
         s = s * np.exp(1j * a * off)
     W = s[:, None] * _SQUARE[None]
-    T = c[:, None] + W.real[..., None] * e1[:, None] + W.imag[..., None] * e2[:, None]
-    n = len(X)
-    qv = QF.ravel()
-    cnt = np.maximum(np.bincount(qv, minlength=n), 1).astype(float)
-    return np.stack([np.bincount(qv, weights=T[..., k].ravel(), minlength=n) for k in range(3)], axis=1) / cnt[:, None]
+    return W.real[..., None] * e1[:, None] + W.imag[..., None] * e2[:, None]
+
+
+#: weight of ``|u|^2`` against the squares' fit in :class:`SquareSolve` (the fit's non-translation modes weigh 1)
+DAMPING = 0.05
+
+
+class SquareSolve:
+    """The global step of the relaxation on a fixed quad topology (see the module docstring).
+
+    ``step(X, N, D)``: the positions ``X + B u`` (``B`` the tangent bases of
+    the normals ``N``) minimising ``sum_q sum_k |x_qk - c_q - D_qk|^2 +
+    DAMPING |u|^2``, ``D`` the squares' offsets (:func:`square_offsets`).
+    The quads' centring operator ``M = sum_q (I - 11^T / 4)`` over their
+    corners is built once; the tangent system ``B^T (M x I3) B`` changes with
+    the normals and is solved once per step (scipy's sparse LU).
+
+    Examples
+    --------
+    One step takes a flat rhombus most of the way to a square (the damping
+    keeps 5 %):
+
+    >>> X = np.array([[0.0, 0, 0], [1, 0, 0], [1.5, 0.866, 0], [0.5, 0.866, 0]])
+    >>> QF = np.array([[0, 1, 2, 3]]); N = np.tile([0.0, 0, 1], (4, 1))
+    >>> Y = SquareSolve(QF, 4).step(X, N, square_offsets(X, QF, None, None, None, 0.0))
+    >>> u, w = Y[1] - Y[0], Y[3] - Y[0]
+    >>> round(float(np.degrees(np.arccos(u @ w / np.linalg.norm(u) / np.linalg.norm(w)))), 1)  # was 60
+    88.5
+    """
+
+    def __init__(self, QF: np.ndarray, n: int):
+        a = np.repeat(QF, 4, axis=1).ravel()
+        b = np.tile(QF, (1, 4)).ravel()
+        w = np.tile((np.eye(4) - 0.25).ravel(), len(QF))
+        self.M3 = sp.kron(sp.coo_matrix((w, (a, b)), shape=(n, n)).tocsr(), sp.identity(3), format="csr")
+        self.QF, self.n = QF, n
+
+    def step(self, X: np.ndarray, N: np.ndarray, D: np.ndarray) -> np.ndarray:
+        n = self.n
+        qv = self.QF.ravel()
+        rhs = np.stack([np.bincount(qv, weights=D[..., k].ravel(), minlength=n) for k in range(3)], 1)
+        B1, B2 = tangent_basis(N)
+        # B: (3n, 2n), vertex i's rows 3i..3i+2 hold its two tangent vectors in columns 2i, 2i+1
+        rows = np.repeat(np.arange(3 * n), 2)
+        cols = np.tile([0, 1], 3 * n) + 2 * np.repeat(np.arange(n), 6)
+        B = sp.csr_matrix((np.stack([B1, B2], 2).ravel(), (rows, cols)), shape=(3 * n, 2 * n))
+        K = (B.T @ self.M3 @ B + DAMPING * sp.identity(2 * n)).tocsc()
+        u = spla.spsolve(K, B.T @ (rhs.ravel() - self.M3 @ X.ravel())).reshape(n, 2)
+        return X + u[:, :1] * B1 + u[:, 1:] * B2
