@@ -17,7 +17,7 @@ the translation the offsets leave free and keeps the step local): one
 sparse 2n x 2n solve. Moving every vertex to the mean of its quads' square
 corners instead (a Jacobi step of the same problem) spreads a correction by
 one ring per step; on the arm at 5k quads 30 such steps left the corner
-deviation at 6.36 degrees, 100 at 5.72, where 10 global steps give 5.34.
+deviation at 6.36 degrees, 100 (after 30 Laplacian steps) at 5.72, where 10 global steps give 5.34.
 
 Why the turn: the extraction leaves quad sides some degrees off the field,
 and the field (with sample poses, the skin's principal stretch directions,
