@@ -200,8 +200,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     First ``steps`` uniform-Laplacian steps; then :func:`snap_features`
     puts back tips the smoothing rounded off; then ``relax`` steps of the
     relaxation towards the field-turned squares (:mod:`~rigkit.field.quad.relax`,
-    each a global solve, taken fully; ``align``, ``raw``: the turn and the field on ``(V, F)``); the snapped
-    vertices are not held there (with ``detail``, the guard below keeps those
+    each a global solve, taken fully; ``align``, ``raw``: the turn and the
+    field on ``(V, F)``); the snapped vertices are not held there (with ``detail``, the guard below keeps those
     on a tip that sticks out). A step is kept only where it folds no quad (scaled Jacobian
     stays > :data:`FOLD` at every corner of the quads around a vertex; a
     relaxation step must also not take a quad's smallest one below
@@ -236,8 +236,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     Tq, owner = fan_triangulate(QF)
 
     def guarded_steps(X, f, count, goal_of, keep=None, rate=rate):
-        """``count`` steps, ``rate`` of the way towards ``goal_of(X, normals)``. A vertex stays where a step would fold one of its quads
-        (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
+        """``count`` steps, ``rate`` of the way towards ``goal_of(X, normals)``. A vertex stays where a step
+        would fold one of its quads (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
         take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
         is on a folded quad. A step that does not settle in 8 rounds of holding is not taken."""
         q0 = quad_quality(X) if count else None

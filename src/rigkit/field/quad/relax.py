@@ -17,7 +17,8 @@ the translation the offsets leave free and keeps the step local): one
 sparse 2n x 2n solve. Moving every vertex to the mean of its quads' square
 corners instead (a Jacobi step of the same problem) spreads a correction by
 one ring per step; on the arm at 5k quads 30 such steps left the corner
-deviation at 6.36 degrees, 100 (after 30 Laplacian steps) at 5.72, where 10 global steps give 5.34.
+deviation at 6.36 degrees, 100 (after 30 Laplacian steps) at 5.72, where
+10 global steps give 5.34.
 
 Why the turn: the extraction leaves quad sides some degrees off the field,
 and the field (with sample poses, the skin's principal stretch directions,
@@ -27,9 +28,8 @@ given per input face: :func:`joint_zone` of the skinning weights (0 on rigid
 parts, where a square is all a quad needs; 1 where bones blend). Measured on
 the arm, the creature and the armadillo at 5k quads (docs/quad.md,
 ``bench/quad_settings.py --study relax``): squaring alone gives the lowest
-corner deviation but lets the joints deform up to 14 % more with sample
-poses; turning by 0.75 in the joint zone lowers the joint measure against
-half a turn everywhere.
+corner deviation but lets the joints deform up to 25 % more with sample
+poses; turning by 0.75 in the joint zone keeps most of the joints' gain.
 """
 
 from __future__ import annotations
