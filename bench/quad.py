@@ -308,7 +308,9 @@ def main(argv=None) -> int:
                     for label, r, extra in (("rigkit quad", field.raw, 0.0), ("rigkit quad + poses", raw_strain, t_strain),
                                             ("rigkit quad + 2-axis poses", raw_around, 0.0)):
                         t = time.perf_counter()
-                        q = quad_mesh(mesh, r, QuadParams(faces=count, pure_quad=how), joint_zone=joint_zone(mesh.F, W))
+                        p = QuadParams(faces=count, pure_quad=how)
+                        p = p if r is field.raw else p.with_poses()  # as rig_quad_mesh does with poses
+                        q = quad_mesh(mesh, r, p, joint_zone=joint_zone(mesh.F, W))
                         entries.append((label + tag, q.V, [list(x) for x in q.QF], time.perf_counter() - t + extra))
                 if py is not None:
                     for method in ("im-default", "im-extrinsic", "im-purequad", "quadriflow"):

@@ -9,13 +9,16 @@ bends, the input's weights interpolated)::
     .venv/bin/python bench/quad_settings.py --study relax --only arm creature armadillo --counts 5000
     .venv/bin/python bench/quad_settings.py --study thin_parts --counts 2500 5000
     .venv/bin/python bench/quad_settings.py --study valence_cleanup --only arm creature --pure-quad tjoin
+    .venv/bin/python bench/quad_settings.py --study strain_smoothing --counts 2500 5000
 
 ``relax``: off, squares only, turned 0.5, 0.75 and fully onto the field in
 the joints' blend zones (``QuadParams.relax`` / ``relax_align``; the zone from
 the input's weights, as ``rigkit quad`` does). ``thin_parts``: a uniform
 lattice (0) against the default 2.4 (``QuadParams.thin_parts``).
 ``valence_cleanup``: the edge-rotation clean-up off (the default) and at
-``--rounds`` rounds.
+``--rounds`` rounds. ``strain_smoothing``: the poses' crosses used exactly
+(0), diffused over half a lattice cell and over one (the default); the rig
+field's rows do not use it.
 """
 
 from __future__ import annotations
@@ -41,6 +44,8 @@ def studies(rounds: int) -> dict:
                   "align 0.5": dict(relax=r, relax_align=0.5), "align 0.75": dict(relax=r, relax_align=0.75),
                   "align 1": dict(relax=r, relax_align=1.0)},
         "thin_parts": {"uniform (0)": dict(thin_parts=0.0), "2.4 (default)": dict(thin_parts=2.4)},
+        "strain_smoothing": {"0": dict(strain_smoothing=0.0), "0.5": dict(strain_smoothing=0.5),
+                             "1 (default)": dict(strain_smoothing=1.0)},
         "valence_cleanup": {"off (default)": dict(valence_cleanup=0), f"{rounds} rounds": dict(valence_cleanup=rounds)},
     }
 
@@ -65,8 +70,11 @@ def main(argv=None) -> int:
                                        QuadParams().strain_kappa)
         for count in args.counts:
             for label, raw in (("rig", field.raw), ("+ poses", strained)):
+                if args.study == "strain_smoothing" and raw is field.raw:
+                    continue  # the rig field alone is not smoothed
                 for how, setting in studies(args.rounds)[args.study].items():
                     params = QuadParams(faces=count, pure_quad=args.pure_quad, **setting)
+                    params = params if raw is field.raw else params.with_poses()  # as rig_quad_mesh does
                     dt, st, d = measured_quad_mesh(mesh, raw, params, W, skel, measure)
                     dqs = d["dqs"]
                     print(f"| {name} | {count} | {label} | {how} | {st['quads']} | {st['irregular']} | {st['angle_dev']:.2f} | "

@@ -72,3 +72,25 @@ def test_bend_poses_bend_every_main_joint_both_ways(capsule_case):
     assert len(poses) == 6
     ang = 2 * np.degrees(np.arccos(np.clip(np.array([Q[1, 3] for Q in poses]), -1, 1)))
     assert np.allclose(ang, 45.0) and all(np.allclose(Q[0], [0, 0, 0, 1]) for Q in poses)
+
+
+def test_poses_smooth_the_blended_crosses_over_a_lattice_cell(capsule_case):
+    """With poses, ``rig_quad_mesh`` meshes the blended field with ``orientation_smoothing`` raised to
+    ``strain_smoothing`` (the same mesh as ``quad_mesh`` given those settings); at 0 the crosses are used exactly."""
+    from rigkit.field.quad import quad_mesh
+    from rigkit.field.quad.relax import joint_zone
+
+    mesh, skel, field = capsule_case
+    poses = [bend(skel, 60), bend(skel, -60)]
+    raw, _ = blend_with_field(mesh.V, mesh.F, field.raw, strain_crosses(mesh.V, mesh.F, field.W, skel, poses),
+                              QuadParams().strain_kappa)
+    zone = joint_zone(mesh.F, field.W)
+    meshes = {}
+    for smoothing in (1.0, 0.0):
+        params = QuadParams(faces=800, strain_smoothing=smoothing)
+        aware = rig_quad_mesh(mesh, skel, raw=field.raw, W=field.W, params=params, poses=poses).quad
+        assert aware.params.orientation_smoothing == smoothing
+        direct = quad_mesh(mesh, raw, params.replace(orientation_smoothing=smoothing), joint_zone=zone)
+        assert np.array_equal(aware.QF, direct.QF) and np.array_equal(aware.V, direct.V)
+        meshes[smoothing] = aware
+    assert not np.array_equal(meshes[0.0].V, meshes[1.0].V)  # the smoothing does something here

@@ -43,6 +43,12 @@ class QuadParams(Params):
         :mod:`rigkit.field.quad.strain`): the stretch anisotropy
         ``sigma1 - sigma2`` at which the principal stretch directions and the
         rig field weigh equally (confidence ``a / (a + strain_kappa)``).
+    strain_smoothing : float
+        With sample poses: the crosses are diffused over about this many
+        lattice cells, as ``orientation_smoothing`` does (the larger of the
+        two applies; :meth:`with_poses`). The skin's principal stretch
+        directions change from face to face faster than a lattice can turn;
+        0 keeps them exactly.
     pure_quad : {"split", "tjoin"}
         How the extracted quad-dominant mesh becomes pure quad: ``"split"``
         extracts at twice the output's edge length and splits every face
@@ -86,6 +92,7 @@ class QuadParams(Params):
     smoothing: int = 10
     orientation_smoothing: float = 0.0
     strain_kappa: float = 0.05
+    strain_smoothing: float = 1.0
     pure_quad: str = "split"
     valence_cleanup: int = 0
     relax: int = 10
@@ -110,8 +117,20 @@ class QuadParams(Params):
         check_number("thin_parts", self.thin_parts, lo=0, hi=10)
         check_number("orientation_smoothing", self.orientation_smoothing, lo=0, hi=5)
         check_number("strain_kappa", self.strain_kappa, lo=1e-6, hi=10)
+        check_number("strain_smoothing", self.strain_smoothing, lo=0, hi=5)
         check_choice("pure_quad", self.pure_quad, ("tjoin", "split"))
         check_number("valence_cleanup", self.valence_cleanup, lo=0, hi=100, integer=True)
+
+    def with_poses(self) -> "QuadParams":
+        """The settings for a field blended with sample poses' strain: ``orientation_smoothing`` at least
+        ``strain_smoothing``.
+
+        Examples
+        --------
+        >>> QuadParams().with_poses().orientation_smoothing, QuadParams(orientation_smoothing=2).with_poses().orientation_smoothing
+        (1.0, 2.0)
+        """
+        return self.replace(orientation_smoothing=max(self.orientation_smoothing, self.strain_smoothing))
 
 
 def normalized(X: np.ndarray) -> np.ndarray:

@@ -604,7 +604,8 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
     With ``poses`` the quads follow, near the joints, the principal stretch
     directions of the skinned deformation under those poses (deformation-aware
     alignment, :mod:`rigkit.field.quad.strain`), blended face by face with the
-    rig field by the stretch's confidence (``QuadParams.strain_kappa``).
+    rig field by the stretch's confidence (``QuadParams.strain_kappa``) and
+    smoothed over ``QuadParams.strain_smoothing`` lattice cells.
 
     Parameters
     ----------
@@ -661,6 +662,7 @@ def rig_quad_mesh(mesh: Mesh, skeleton: Skeleton, *, raw=None, W=None, skinning:
             poses = list(poses or []) + (bend_poses(skeleton, W, bend_deg, axes=2) if bend_deg else [])
             zs = strain_crosses(mesh.V, mesh.F, W, skeleton, poses)
             raw, strain_share = blend_with_field(mesh.V, mesh.F, raw, zs, params.strain_kappa)
+            params = params.with_poses()
     with st.stage("quad"):
         quad = quad_mesh(mesh, raw, params, field_source=field_source, progress=progress,
                          joint_zone=None if W is None else joint_zone(mesh.F, W))
