@@ -201,8 +201,9 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     puts back tips the smoothing rounded off; then ``relax`` steps of the
     relaxation towards the field-turned squares (:mod:`~rigkit.field.quad.relax`,
     each a global solve, taken fully; ``align``, ``raw``: the turn and the
-    field on ``(V, F)``); the snapped vertices are not held there (with ``detail``, the guard below keeps those
-    on a tip that sticks out). A step is kept only where it folds no quad (scaled Jacobian
+    field on ``(V, F)``); the snapped vertices are not held there (with
+    ``detail``, the guard below keeps those on a tip that sticks out). A
+    step is kept only where it folds no quad (scaled Jacobian
     stays > :data:`FOLD` at every corner of the quads around a vertex; a
     relaxation step must also not take a quad's smallest one below
     min(:data:`SNAP_KEEP`, what it was)); vertices of quads it would spoil
@@ -237,9 +238,10 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
 
     def guarded_steps(X, f, count, goal_of, keep=None, rate=rate):
         """``count`` steps, ``rate`` of the way towards ``goal_of(X, normals)``. A vertex stays where a step
-        would fold one of its quads (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded before excepted) or, with ``keep``,
-        take one below min(keep, what it was); and (``detail``) where it would uncover the input, unless it
-        is on a folded quad. A step that does not settle in 8 rounds of holding is not taken."""
+        would fold one of its quads (without ``keep``: scaled Jacobian <= FOLD, vertices of quads folded
+        before excepted) or, with ``keep``, take one below min(keep, what it was); and (``detail``) where it
+        would uncover the input, unless it is on a folded quad. A step that does not settle in 8 rounds of
+        holding is not taken."""
         q0 = quad_quality(X) if count else None
         for _ in range(count):
             folded0 = vertices_of(q0 <= FOLD)

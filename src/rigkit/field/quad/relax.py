@@ -157,16 +157,17 @@ class SquareSolve:
         w = np.tile((np.eye(4) - 0.25).ravel(), len(QF))
         self.M3 = sp.kron(sp.coo_matrix((w, (a, b)), shape=(n, n)).tocsr(), sp.identity(3), format="csr")
         self.QF, self.n = QF, n
+        # the tangent bases' matrix B (3n, 2n): vertex i's rows 3i..3i+2 hold its two tangent vectors in
+        # columns 2i, 2i+1; only the values change from step to step
+        self.B_rows = np.repeat(np.arange(3 * n), 2)
+        self.B_cols = np.tile([0, 1], 3 * n) + 2 * np.repeat(np.arange(n), 6)
 
     def step(self, X: np.ndarray, N: np.ndarray, D: np.ndarray) -> np.ndarray:
         n = self.n
         qv = self.QF.ravel()
         rhs = np.stack([np.bincount(qv, weights=D[..., k].ravel(), minlength=n) for k in range(3)], 1)
         B1, B2 = tangent_basis(N)
-        # B: (3n, 2n), vertex i's rows 3i..3i+2 hold its two tangent vectors in columns 2i, 2i+1
-        rows = np.repeat(np.arange(3 * n), 2)
-        cols = np.tile([0, 1], 3 * n) + 2 * np.repeat(np.arange(n), 6)
-        B = sp.csr_matrix((np.stack([B1, B2], 2).ravel(), (rows, cols)), shape=(3 * n, 2 * n))
+        B = sp.csr_matrix((np.stack([B1, B2], 2).ravel(), (self.B_rows, self.B_cols)), shape=(3 * n, 2 * n))
         K = (B.T @ self.M3 @ B + DAMPING * sp.identity(2 * n)).tocsr()
         r = B.T @ (rhs.ravel() - self.M3 @ X.ravel())
         u, info = spla.cg(K, r, rtol=1e-8, maxiter=1000)
