@@ -333,3 +333,32 @@ def test_inscribed_radius_is_the_tube_radius_and_the_finger_radius(capsule_case)
     assert np.median(np.abs(r[finger] / 0.05 - 1)) < 0.1
     assert np.median(r[mesh.V[:, 2] < 0]) > 0.4  # the ball's far side: about the ball's radius
 
+
+
+def test_reach_farthest_brings_in_a_spike_and_spoils_nothing(capsule_case):
+    """An input vertex pulled 0.8 quad edges out of the capsule (a spike the quads cut off) is brought in: a quad
+    vertex takes it; no input vertex ends farther than max(what it was, ``detail`` edges), no quad's smallest
+    scaled Jacobian drops below min(SNAP_KEEP, what it was), and only a few quad vertices move."""
+    from rigkit.core.topology import fan_triangulate
+    from rigkit.field.quad.metrics import closest_points, corner_measures, mean_edge, surface_normals_at, surface_tree
+    from rigkit.field.quad.pipeline import SNAP_KEEP, reach_farthest
+
+    mesh, _, field = capsule_case
+    q = quad_mesh(mesh, field.raw, QuadParams(faces=600))
+    X0, QF = q.V, q.QF
+    h = mean_edge(X0, QF)
+    V, F = mesh.V.copy(), mesh.F
+    j = int(np.argmax(V[:, 0] - np.abs(V[:, 2])))  # on the tube, halfway along
+    V[j] += 0.8 * h * np.r_[V[j, :2], 0.0] / np.linalg.norm(V[j, :2])
+    T, _ = fan_triangulate(QF)
+    before = closest_points(X0, T, V)[0]
+    assert int(np.argmax(before)) == j
+    X = reach_farthest(X0, QF, V, F, surface_tree(V, F), detail=0.4)
+    after = closest_points(X, T, V)[0]
+    assert after[j] < 1e-20 and np.isclose(np.linalg.norm(X - V[j], axis=1).min(), 0.0)
+    assert after.max() < 0.5 * before.max()
+    assert (after <= np.maximum(before, (0.4 * h) ** 2) * (1 + 1e-6)).all()
+    sj0 = corner_measures(X0, QF, surface_normals_at(V, F, X0, QF))[1].min(axis=1)
+    sj1 = corner_measures(X, QF, surface_normals_at(V, F, X, QF))[1].min(axis=1)
+    assert (sj1 >= np.minimum(SNAP_KEEP, sj0) - 1e-9).all()
+    assert 0 < np.count_nonzero(np.any(X != X0, axis=1)) <= 10

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
 from rigkit.core.geometry import face_areas
@@ -212,6 +213,8 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     (or farther than it was; thin parts keep their quads). Quads still folded
     (thin parts, where a projection lands on the wrong side) are then
     untangled by :func:`untangle`.
+    With ``detail``, :func:`reach_farthest` then brings in the input vertex
+    farthest from the quads while a quad vertex can take it.
     ``tree``: :func:`~rigkit.field.quad.metrics.surface_tree` of ``(V, F)``
     when the caller has one.
     """
@@ -281,7 +284,75 @@ def smooth_on_surface(X, QF, V, F, steps: int, rate: float = 0.5, tree=None, *, 
     solver = SquareSolve(QF, n)
     X, _ = guarded_steps(snapped, f, relax, lambda Y, N: solver.step(Y, N, square_offsets(Y, QF, V, F, raw, align, tree)),
                          keep=SNAP_KEEP, rate=1.0)
-    return untangle(X, QF, V, F, Aj, deg, tree)
+    X = untangle(X, QF, V, F, Aj, deg, tree)
+    return reach_farthest(X, QF, V, F, tree, detail) if detail > 0 else X
+
+
+def reach_farthest(X, QF, V, F, tree, detail: float, far: float = 0.2, rounds: int = 50) -> np.ndarray:
+    """Bring in the input vertex farthest from the quad mesh, one quad vertex at a time, while one can take it.
+
+    Each round, the input vertex farthest from the quads, if it is farther
+    than ``far`` mean quad edges, becomes the position of the first of its
+    three nearest quad vertices whose quads keep their smallest scaled
+    Jacobian above min(:data:`SNAP_KEEP`, what it was) and that leaves no
+    input vertex farther from the quads than max(what it was, ``detail``
+    edges). The rounds stop at the first farthest vertex no quad vertex can
+    take: the farthest distance (the Hausdorff distance to the input) is set
+    there, and moving other vertices would only spoil quads. Unlike
+    :func:`snap_features`, which brings in every tip before the smoothing,
+    this moves only the few vertices that lower the farthest distance, after
+    it (on the creature at 5k quads, 10 vertices: 0.35 -> 0.26 % of the
+    diagonal, the corners 0.08 degrees off).
+
+    Examples
+    --------
+    A flat patch of 2 x 2 quads whose middle vertex sits 0.5 under an input
+    vertex; the middle vertex takes it:
+
+    >>> X = np.array([[x, y, 0.0] for y in (0, 1, 2) for x in (0, 1, 2)])
+    >>> QF = np.array([[0, 1, 4, 3], [1, 2, 5, 4], [3, 4, 7, 6], [4, 5, 8, 7]])
+    >>> V = X.copy(); V[4, 2] = 0.5
+    >>> F = np.array([[0, 1, 4], [0, 4, 3], [1, 2, 5], [1, 5, 4], [3, 4, 7], [3, 7, 6], [4, 5, 8], [4, 8, 7]])
+    >>> reach_farthest(X, QF, V, F, surface_tree(V, F), 0.4)[4].tolist()
+    [1.0, 1.0, 0.5]
+    """
+    h = mean_edge(X, QF)
+    T, _ = fan_triangulate(QF)
+    k = len(QF)
+    quads_of = sp.csr_matrix((np.ones(4 * k), (QF.ravel(), np.repeat(np.arange(k), 4))), shape=(len(X), k))
+    near_input = cKDTree(V)
+    d2 = closest_points(X, T, V)[0]
+    bound = (detail * h) ** 2
+
+    def smallest_sj(Y, qs):
+        return corner_measures(Y, QF[qs], surface_normals_at(V, F, Y, QF[qs], tree))[1].min(axis=1)
+
+    for _ in range(rounds):
+        i = int(np.argmax(d2))
+        if d2[i] <= (far * h) ** 2:
+            break
+        reach = np.sqrt(d2[i])
+        dist = ((X - V[i]) ** 2).sum(1)
+        nearest = np.argpartition(dist, 2)[:3]
+        for v in nearest[np.argsort(dist[nearest])]:
+            qs = quads_of.indices[quads_of.indptr[v]:quads_of.indptr[v + 1]]
+            Y = X.copy()
+            Y[v] = V[i]
+            sj0, sj1 = smallest_sj(X, qs), smallest_sj(Y, qs)
+            if np.any((sj1 <= SNAP_KEEP) & (sj1 < sj0)):
+                continue
+            # the input vertices whose distance can change: near the quads of v, before or after the move
+            r0 = reach + np.linalg.norm(X[QF[qs]].reshape(-1, 3) - X[v], axis=1).max()
+            r1 = reach + np.linalg.norm(Y[QF[qs]].reshape(-1, 3) - Y[v], axis=1).max()
+            S = np.union1d(near_input.query_ball_point(X[v], r0), near_input.query_ball_point(Y[v], r1)).astype(np.int64)
+            d2S = closest_points(Y, T, V[S])[0]
+            if np.any(d2S > np.maximum(d2[S], bound) * (1.0 + 1e-9)):
+                continue
+            X, d2[S] = Y, d2S
+            break
+        else:
+            break
+    return X
 
 
 def uncovered(X, QF, V) -> float:
@@ -307,8 +378,6 @@ def snap_features(X, QF, V, F, tree, rounds: int = 6, far: float = 0.2) -> np.nd
     one of its quads' smallest scaled Jacobian below :data:`SNAP_KEEP` (and
     lower than it was).
     """
-    from scipy.spatial import cKDTree  # deferred: only this step needs a k-d tree
-
     h = mean_edge(X, QF)
     n = len(X)
     T, _ = fan_triangulate(QF)  # the quads do not change, only where their corners are
