@@ -63,6 +63,22 @@ def face_areas(V, F) -> np.ndarray:
     return 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
 
 
+
+def scatter_sum(index, values, n: int) -> np.ndarray:
+    """Rows of ``values`` summed by ``index``: ``out[i]`` is the sum of the ``values[k]`` with ``index[k] == i``.
+
+    ``values`` (k, d) or anything of k rows; the result is (n, d), one
+    ``np.bincount`` per column (faster than ``np.add.at``).
+
+    Examples
+    --------
+    >>> scatter_sum(np.array([0, 2, 0]), np.array([[1.0, 2], [3, 4], [5, 6]]), 3).tolist()
+    [[6.0, 8.0], [0.0, 0.0], [3.0, 4.0]]
+    """
+    index = np.asarray(index).ravel()
+    values = np.asarray(values, dtype=np.float64).reshape(len(index), -1)
+    return np.stack([np.bincount(index, weights=values[:, k], minlength=n) for k in range(values.shape[1])], axis=1)
+
 def point_segment_distances(P, A, B) -> tuple[np.ndarray, np.ndarray]:
     """Distances from points to segments, all pairs.
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from rigkit.core.geometry import face_areas
+from rigkit.core.geometry import face_areas, scatter_sum
 from rigkit.core.params import ParamError
 
 
@@ -146,6 +146,6 @@ def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     """
     FN = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     idx = F.ravel()
-    N = np.stack([np.bincount(idx, weights=np.repeat(FN[:, k], 3), minlength=len(V)) for k in range(3)], axis=1)
+    N = scatter_sum(idx, np.repeat(FN, 3, axis=0), len(V))
     norm = np.linalg.norm(N, axis=1, keepdims=True)
     return np.divide(N, norm, out=np.zeros_like(N), where=norm > 0)

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigkit.core.geometry import scatter_sum
 from rigkit.field.quad.base import normalized
 from rigkit.field.quad.metrics import corner_measures
 
@@ -202,8 +203,7 @@ def rotate_edges(X, QF, VN=None, rounds: int = 20, floor: float = SJ_FLOOR) -> t
     if VN is None:
         Xq = X[QF]
         c = np.cross(np.roll(Xq, -1, axis=1) - Xq, np.roll(Xq, 1, axis=1) - Xq).sum(1)
-        VN = normalized(np.stack([np.bincount(QF.ravel(), weights=np.repeat(c[:, j], 4), minlength=n)
-                                  for j in range(3)], 1))
+        VN = normalized(scatter_sum(QF, np.repeat(c, 4, axis=0), n))
     rng = np.random.default_rng(0)
     total = 0
     for _ in range(rounds):

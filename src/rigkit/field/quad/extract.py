@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rigkit.core.geometry import scatter_sum
 from rigkit.core.topology import graph_components, half_edges
 from rigkit.field.quad.base import lookup_edge_points, normalized, polygon_defects, project_tangent, rosy4_average
 from rigkit.field.quad.position import edge_spacing, lattice_coords, middle_point, unique_edges
@@ -102,7 +103,7 @@ def quotient(V, Fn, O, lab, n_clusters):
     """
     size = np.bincount(lab, minlength=n_clusters)
     X = np.where((size[lab] > 1)[:, None], O, V)
-    P = np.stack([np.bincount(lab, weights=X[:, k], minlength=n_clusters) for k in range(3)], 1) / size[:, None]
+    P = scatter_sum(lab, X, n_clusters) / size[:, None]
     L = lab[Fn]
     keep = (L[:, 0] != L[:, 1]) & (L[:, 1] != L[:, 2]) & (L[:, 0] != L[:, 2])
     return L[keep], P, np.flatnonzero(keep), size
@@ -189,7 +190,7 @@ def collapse_and_repair(V, F, FN, O, E, offsets, s, max_rounds: int = 100):
     # thin parts), except where that folds a triangle
     nq = len(P)
     size = np.bincount(lab, minlength=nq)
-    L = np.stack([np.bincount(lab, weights=O[:, k], minlength=nq) for k in range(3)], 1) / size[:, None]
+    L = scatter_sum(lab, O, nq) / size[:, None]
     dist = np.linalg.norm(V - L[lab], axis=1)
     order = np.lexsort((dist, lab))
     first = order[np.r_[True, lab[order][1:] != lab[order][:-1]]]
@@ -230,7 +231,7 @@ def recollapse(Fq, P, FNq, lab, V, cand):
     """
     nc = len(P)
     size = np.bincount(lab, minlength=nc).astype(float)
-    Psum = np.stack([np.bincount(lab, weights=V[:, k], minlength=nc) for k in range(3)], 1)
+    Psum = scatter_sum(lab, V, nc)
     faces = [list(f) for f in Fq.tolist()]
     alive = [True] * len(faces)
     fnorm = FNq.tolist()
@@ -623,11 +624,11 @@ def fine_edge_points(Vf, E, lab, nq):
     mid = 0.5 * (Vf[E[cross, 0]] + Vf[E[cross, 1]])
     ukey, inv = np.unique(key, return_inverse=True)
     cnt = np.bincount(inv, minlength=len(ukey))
-    pos = np.stack([np.bincount(inv, weights=mid[:, k], minlength=len(ukey)) for k in range(3)], 1) / cnt[:, None]
+    pos = scatter_sum(inv, mid, len(ukey)) / cnt[:, None]
     return ukey, pos
 
 
 def vertex_crosses(lab, nc, N, Q, A):
     """Normal and cross of every cluster, averaged from its fine vertices."""
-    NV = normalized(np.stack([np.bincount(lab, weights=N[:, k] * A, minlength=nc) for k in range(3)], 1))
+    NV = normalized(scatter_sum(lab, N * A[:, None], nc))
     return NV, rosy4_average(Q, lab, NV, A, nc)

@@ -32,7 +32,7 @@ import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
 from rigkit.core.errors import InputError
-from rigkit.core.geometry import face_areas
+from rigkit.core.geometry import face_areas, scatter_sum
 from rigkit.core.mesh import Mesh
 from rigkit.core.params import check_choice
 from rigkit.core.progress import ProgressFn, Stages
@@ -449,7 +449,7 @@ def untangle(X, QF, V, F, Aj, deg, tree, rounds: int = UNTANGLE_ROUNDS) -> np.nd
         sel = flagged & (pm >= vmax)
         R = Aj @ X / deg[:, None]
         centres = X[QF].mean(axis=1)
-        C = np.stack([np.bincount(qv, weights=centres[qk, k], minlength=n) for k in range(3)], 1) / np.maximum(cnt, 1)[:, None]
+        C = scatter_sum(qv, centres[qk], n) / np.maximum(cnt, 1)[:, None]
         cands = [X] + [X + t * (R - X) for t in (0.25, 0.5, 0.75, 1.0)] + [C, 0.5 * (X + C)]
         inc = sel[qv]
         ik, ic, iv = qk[inc], qc[inc], qv[inc]

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rigkit.core.geometry import scatter_sum
 from rigkit.core.topology import graph_components
 from rigkit.field.quad.base import normalized, project_tangent, rosy4_average
 
@@ -89,8 +90,8 @@ def build_hierarchy(fine: Level, min_vertices: int = 100) -> tuple[list[Level], 
                 break
             continue
         A = np.bincount(lab, weights=lv.A, minlength=nc)
-        Vc = np.stack([np.bincount(lab, weights=lv.V[:, k] * lv.A, minlength=nc) for k in range(3)], 1) / A[:, None]
-        Nc = normalized(np.stack([np.bincount(lab, weights=lv.N[:, k] * lv.A, minlength=nc) for k in range(3)], 1))
+        Vc = scatter_sum(lab, lv.V * lv.A[:, None], nc) / A[:, None]
+        Nc = normalized(scatter_sum(lab, lv.N * lv.A[:, None], nc))
         Qc = rosy4_average(lv.Q, lab, Nc, lv.A, nc)
         Ec = unique_edges(lab[lv.E[:, 0]], lab[lv.E[:, 1]], nc)
         lv = Level(Vc, Nc, Qc, A, Ec)
@@ -201,7 +202,7 @@ def smooth_positions(lv: Level, O: np.ndarray, s, iterations: int) -> np.ndarray
         oi = lattice_round(O[i], Qi, Ti, mid, se)
         oj = lattice_round(O[j], Qj, Tj, oi, se)
         d = oj - oi
-        acc = np.stack([np.bincount(i, weights=d[:, k], minlength=n) for k in range(3)], 1)
+        acc = scatter_sum(i, d, n)
         O = O + acc / deg[:, None]
         O = V + project_tangent(O - V, N)
         O = lattice_round(O, Q, T, V, s)

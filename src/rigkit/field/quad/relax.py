@@ -38,6 +38,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from rigkit.core.geometry import scatter_sum
 from rigkit.field.quad.base import normalized, project_tangent, tangent_basis
 from rigkit.field.quad.metrics import closest_points
 
@@ -165,7 +166,7 @@ class SquareSolve:
     def step(self, X: np.ndarray, N: np.ndarray, D: np.ndarray) -> np.ndarray:
         n = self.n
         qv = self.QF.ravel()
-        rhs = np.stack([np.bincount(qv, weights=D[..., k].ravel(), minlength=n) for k in range(3)], 1)
+        rhs = scatter_sum(qv, D.reshape(-1, 3), n)
         B1, B2 = tangent_basis(N)
         B = sp.csr_matrix((np.stack([B1, B2], 2).ravel(), (self.B_rows, self.B_cols)), shape=(3 * n, 2 * n))
         K = (B.T @ self.M3 @ B + DAMPING * sp.identity(2 * n)).tocsr()
