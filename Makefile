@@ -21,10 +21,10 @@ system:
 	if [ -n "$$missing" ]; then echo "apt-get install:$$missing"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; fi
 
-$(STAMP): pyproject.toml | system
+$(STAMP): pyproject.toml constraints.txt | system
 	$(PY) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -e '.[all,dev]'
+	$(VENV)/bin/pip install -q -e '.[all,dev]' -c constraints.txt
 	touch $(STAMP)
 
 $(NPMSTAMP): package.json web/package.json web/package-lock.json | system
