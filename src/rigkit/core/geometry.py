@@ -63,7 +63,6 @@ def face_areas(V, F) -> np.ndarray:
     return 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
 
 
-
 def scatter_sum(index, values, n: int) -> np.ndarray:
     """Rows of ``values`` summed by ``index``: ``out[i]`` is the sum of the ``values[k]`` with ``index[k] == i``.
 
@@ -78,6 +77,7 @@ def scatter_sum(index, values, n: int) -> np.ndarray:
     index = np.asarray(index).ravel()
     values = np.asarray(values, dtype=np.float64).reshape(len(index), -1)
     return np.stack([np.bincount(index, weights=values[:, k], minlength=n) for k in range(values.shape[1])], axis=1)
+
 
 def point_segment_distances(P, A, B) -> tuple[np.ndarray, np.ndarray]:
     """Distances from points to segments, all pairs.

@@ -334,7 +334,6 @@ def test_inscribed_radius_is_the_tube_radius_and_the_finger_radius(capsule_case)
     assert np.median(r[mesh.V[:, 2] < 0]) > 0.4  # the ball's far side: about the ball's radius
 
 
-
 def test_reach_farthest_brings_in_a_spike_and_spoils_nothing(capsule_case):
     """An input vertex pulled 0.8 quad edges out of the capsule (a spike the quads cut off) is brought in: a quad
     vertex takes it; no input vertex ends farther than max(what it was, ``detail`` edges), no quad's smallest
