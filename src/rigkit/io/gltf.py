@@ -40,7 +40,7 @@ from rigkit.core.operators import vertex_normals
 from rigkit.core.rig import Rig, check_weights
 from rigkit.core.skeleton import Skeleton
 from rigkit.core.topology import graph_components
-from rigkit.core.transforms import hemisphere_continuous, quat_to_matrix
+from rigkit.core.transforms import hemisphere_continuous, quat_normalize, quat_to_matrix
 from rigkit.io.atomic import write_output
 from rigkit.io.text import read_bytes, source_name
 
@@ -422,10 +422,8 @@ def _add_animation(gltf, b, animation, nb: int, first: int, name: str, source) -
         raise InputError(f"animation rotations have shape {Q.shape}, expected ({len(T)}, {nb}, 4)", source)
     if not (np.isfinite(T).all() and np.isfinite(Q).all()) or (T < 0).any() or (np.diff(T) <= 0).any():
         raise InputError("animation times must be finite, >= 0 and increasing, rotations finite", source)
-    norm = np.linalg.norm(Q, axis=2, keepdims=True)
-    if (norm < 1e-12).any():
-        raise InputError("animation has a zero quaternion", source)
-    Q = hemisphere_continuous(Q / norm)  # the shorter arc between keys, whatever the player does with signs
+    Q = quat_normalize(Q.reshape(-1, 4), source).reshape(Q.shape)
+    Q = hemisphere_continuous(Q)  # the shorter arc between keys, whatever the player does with signs
     moving = np.flatnonzero(~np.all(np.isclose(np.abs(Q[:, :, 3]), 1.0, rtol=0, atol=1e-12), axis=0))
     if len(moving) == 0:
         return

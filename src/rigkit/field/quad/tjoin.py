@@ -38,6 +38,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from rigkit.field.quad.base import lookup_edge_points
+from rigkit.field.quad.metrics import corner_measures
 
 #: matching candidates per odd face (its nearest odd faces by strip distance); doubled while a face is left unmatched
 NEAREST = 12
@@ -426,8 +427,4 @@ def corner_cost(X: np.ndarray, Q: np.ndarray) -> np.ndarray:
     >>> corner_cost(X, np.array([[0, 1, 2, 3], [0, 1, 4, 3]])).round(1).tolist()
     [0.0, 22.5]
     """
-    Xq = X[Q]
-    u = np.roll(Xq, -1, axis=1) - Xq
-    v = np.roll(Xq, 1, axis=1) - Xq
-    cos = (u * v).sum(2) / np.maximum(np.linalg.norm(u, axis=2) * np.linalg.norm(v, axis=2), 1e-300)
-    return np.abs(np.degrees(np.arccos(np.clip(cos, -1, 1))) - 90.0).mean(axis=1)
+    return np.abs(corner_measures(X, Q)[0] - 90.0).mean(axis=1)
